@@ -1,0 +1,1 @@
+"""One module per element family (disc, ligament, facet, muscle): its spec model and its force law."""

@@ -1,0 +1,127 @@
+"""Results are plain data: Pydantic models written as JSON. Plots and reports only read these.
+
+SI units throughout (m, rad, N, N m). Motion labels follow the seed's Fig. 14: AS anterior shear (+x),
+LS left lateral shear (+y), TNS tension (+z), LB right lateral bending (+ about x), FLX flexion
+(+ about y), AR left axial rotation (+ about z); displacements are those of the upper vertebra's
+geometric centre expressed in the lower vertebra's frame.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+COMPONENTS = ("AS", "LS", "TNS", "LB", "FLX", "AR")  # AS/LS/TNS in m, LB/FLX/AR in rad
+Gate = Literal["hard", "soft"]
+Role = Literal["calibration", "validation", "seed_model"]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class SolverInfo(_Model):
+    converged: bool
+    residual: float = Field(description="max |residual| of the equilibrium, N or N m")
+    iterations: int
+    method: str = "least_squares_lm"
+
+
+class Step(_Model):
+    """One load level of a load path: the load and the displacement of every level of interest."""
+
+    load: float = Field(description="signed load magnitude, N m or N (SI)")
+    displacements: dict[str, dict[str, float]] = Field(
+        description="level name ('C3-C4') -> component (AS, LS, TNS [m]; LB, FLX, AR [rad]) -> value"
+    )
+    solver: SolverInfo
+
+
+class Case(_Model):
+    """A load path on one set-up (a motion segment or the whole spine)."""
+
+    id: str
+    setup: str = Field(description="e.g. 'C3-C4 motion segment, C4 fixed, gravity -z (seed 7.1.1)'")
+    bodies: list[str]
+    fixed_body: str
+    load_kind: Literal["moment", "force"]
+    load_axis: str = Field(description="one of AS, LS, TNS, LB, FLX, AR (seed Fig. 14 labels)")
+    load_point: str
+    gravity: list[float]
+    steps: list[Step]
+
+
+class CaseSolver(_Model):
+    case: str
+    converged: bool
+    residual: float
+    iterations: int
+
+
+class ComparedPoint(_Model):
+    x: float = Field(description="load (SI) or index; see Comparison.x_label")
+    model: float | None
+    ref_mean: float | None = None
+    ref_sd: float | None = None
+    ref_lower: float | None = None
+    ref_upper: float | None = None
+    within: bool | None = None
+    z: float | None = None
+    label: str | None = None
+
+
+class Comparison(_Model):
+    """Model against one reference series (a curve, a set of points, or a range)."""
+
+    dataset: str
+    role: Role
+    gate: Gate
+    quantity: str
+    level: str
+    mode: str
+    x_label: str
+    x_unit: str
+    y_unit: str
+    case: str | None = None
+    points: list[ComparedPoint]
+
+
+class Score(_Model):
+    dataset: str
+    gate: Gate
+    role: Role
+    points: int
+    within: int
+    score: float = Field(ge=0.0, le=1.0)
+    method: str = Field(description="how `score` was computed, e.g. 'fraction within 1 SD'")
+
+
+class ProtocolResult(_Model):
+    protocol: str
+    spec_hash: str
+    spec_dir: str
+    versions: dict[str, str]
+    notes: list[str] = []
+    cases: list[Case] = []
+    solver: list[CaseSolver] = []
+    comparisons: list[Comparison] = []
+    scores: list[Score] = []
+    extra: dict = Field(default_factory=dict, description="protocol-specific plain data")
+
+    def write(self, path: Path) -> None:
+        """Write atomically (temp file then rename) so no half-written JSON is ever left."""
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(path.suffix + ".tmp")
+        tmp.write_text(json.dumps(self.model_dump(mode="json"), indent=1, sort_keys=True) + "\n")
+        tmp.replace(path)
+
+
+class StrengthResult(ProtocolResult):
+    """Isometric strength (seed 7.5): moments about T1 in the four directions."""
+
+    specific_tension_N_per_cm2: float
+    moments_Nm: dict[str, float] = Field(description="extension, flexion, axial_rotation, lateral_bending (magnitudes)")
+    group_shares: dict[str, dict[str, float]] = Field(description="direction -> muscle group -> fraction of the total")
