@@ -15,9 +15,7 @@ from pydantic import Field
 from headneck_cli.specs.provenance import Quantity, Strict
 
 
-class PathPoint(Strict):
-    body: str = Field(description="body the site is fixed to (T1, C7..C1, C0)")
-    pos: Quantity = Field(description="position in that body's local frame (length, 3-vector)")
+from headneck_cli.specs.geometry import Site as PathPoint  # noqa: E402  (site: body + global position at the initial posture)
 
 
 class MuscleGroup(Strict):
