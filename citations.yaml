@@ -1,0 +1,80 @@
+# Full references, keyed by the short keys used in model_specs/ and reference_data/ (schema:
+# headneck_cli.specs.provenance.Citation). Facts and figures from these works are used with attribution.
+
+panjabi2001:
+  reference: "Panjabi M.M., Crisco J.J., Vasavada A., Oda T., Cholewicki J., Nibu K., Shin E. (2001) Mechanical properties of the human cervical spine as shown by three-dimensional load-displacement curves. Spine 26(24):2692-2700."
+  url: null
+  licence: "copyrighted paper; numbers used as facts with attribution"
+  note: "Mean main-motion curves used here are the SAFER team's digitisation (see saferhbm). Abstract read at https://ar.scribd.com/document/325329087/2001-Manoharv (sources/corridors/abstract_values.csv)."
+
+nightingale2007:
+  reference: "Nightingale R.W., Carmel Chancey V., Luck J.F., Tran L., Ottaviano D., Myers B.S. (2007) Flexion and extension structural properties and strengths for male cervical spine segments. J Biomech 40(3):535-542."
+  url: null
+  licence: "copyrighted paper; numbers used as facts with attribution"
+  note: "Corridors used here are the SAFER team's digitisation (see saferhbm)."
+
+saferhbm:
+  reference: "SAFER HBM Validation catalogue, github.com/saferhbm/validation (Panjabi-2001-cervical-spine at commit 24750ea3393a1448b7910dac65d8fd1d45bcc7dc; Nightingale-2007-cervical-spine at commit f4f9cc6a902c5c2ca55c09a8d24fd1525b9d9fa0; notebooks at c1fb0a453803ff5c50451f6173c7af732099656c)."
+  url: "https://github.com/saferhbm/validation"
+  licence: "Apache-2.0"
+  note: "Digitised experimental data (no code taken). Copies in ../shared/sources/corridors/panjabi2001/ and nightingale2007/."
+
+seed:
+  reference: "Development of a multi-body computational model of human head and neck (the seed paper; authors and journal are not printed in the text extraction used, ../shared/seed/000_e1b84e53b19d006e.txt)."
+  url: null
+  licence: "copyrighted paper; tables and numbers transcribed as facts with attribution"
+  note: "Transcriptions in ../shared/sources/seed_tables/ (seed_results.csv, table6_neck_muscle_moments.csv, ...)."
+
+moroney1988:
+  reference: "Moroney S.P., Schultz A.B., Miller J.A.A., Andersson G.B.J. (1988) Load-displacement properties of lower cervical spine motion segments. J Biomech 21(9):769-779."
+  url: "https://c.coek.info/pdf-load-displacement-properties-of-lower-cervical-spine-motion-segments-.html"
+  licence: "copyrighted paper; numbers used as facts with attribution"
+  note: "Result tables NOT available (sources README Known gap 1); only the abstract and the values the seed quotes are used. The url is where the abstract was read."
+
+white_panjabi1990:
+  reference: "White A.A., Panjabi M.M. (1990) Clinical Biomechanics of the Spine, 2nd edition. J.B. Lippincott, Philadelphia."
+  url: null
+  licence: "copyrighted book; only the numbers quoted by the seed are used"
+  note: "Seed reference [21]; bibliographic details from general knowledge (the seed's reference list is not in the extraction). The ROM table is NOT available (sources README Known gap 4)."
+
+vasavada2001:
+  reference: "Vasavada A.N., Li S., Delp S.L. (2001) Three-dimensional isometric strength of neck muscles in humans. Spine 26(17):1904-1909."
+  url: null
+  licence: "copyrighted paper; numbers used as facts with attribution"
+  note: "Seed reference [58]. The sources give only 'Spine 26:1904'; authors, title and issue are from general knowledge, not checked. Per-sex values known here only as quoted in seed Table 6 (Known gap 6)."
+
+jordan1999:
+  reference: "Jordan A., Mehlsen J., Bulow P.M., Ostergaard K., Danneskiold-Samsoe B. (1999) Maximal isometric strength of the cervical musculature in 100 healthy volunteers. Spine 24(13):1343-1348. doi:10.1097/00007632-199907010-00012"
+  url: "https://pubmed.ncbi.nlm.nih.gov/10404577/"
+  licence: "copyrighted paper; numbers used as facts with attribution"
+  note: "Seed reference [64]. The catalogue page spells the third author 'Billow' (sources/corridors/abstract_values.csv)."
+
+harms_ringdahl_schuldt:
+  reference: "Harms-Ringdahl K., Schuldt K. (as cited by the seed, reference [63]; full reference not available)."
+  url: null
+  licence: "copyrighted work; only the value quoted in seed Table 6 is used"
+  note: "Primary not checked (Known gap 6); the seed's reference list is not in the extraction (Known gap 11)."
+
+mayoux_benhamou:
+  reference: "Mayoux-Benhamou M.A. et al. (as cited by the seed, reference [65]; full reference not available)."
+  url: null
+  licence: "copyrighted work; only the value quoted in seed Table 6 is used"
+  note: "Primary not checked (Known gap 6); the seed's reference list is not in the extraction (Known gap 11)."
+
+queisser:
+  reference: "Queisser F. et al. (as cited by the seed, reference [66]; full reference not available)."
+  url: null
+  licence: "copyrighted work; only the value quoted in seed Table 6 is used"
+  note: "Primary not checked (Known gap 6); the seed's reference list is not in the extraction (Known gap 11)."
+
+josr2024:
+  reference: "J Orthop Surg Res (2024), doi:10.1186/s13018-024-04567-5, Table 2 (column quoting Panjabi et al. 2001); authors and title not recorded in the sources."
+  url: "https://josr-online.biomedcentral.com/articles/10.1186/s13018-024-04567-5/tables/2"
+  licence: "open-access article; numbers used as facts with attribution"
+  note: "SECONDARY quotation of Panjabi 2001 ROM (mean +/- SD), via sources/corridors/panjabi2001/panjabi2001_rom_secondary.csv."
+
+iso18571:
+  reference: "ISO/TS 18571:2014 Road vehicles - Objective rating metric for non-ambiguous signals. First edition 2014-08-01. International Organization for Standardization, Geneva."
+  url: "https://standards.iteh.ai/catalog/standards/iso/548d1a60-8925-48ef-a5e9-0f4d0f13d157/iso-ts-18571-2014"
+  licence: "proprietary standard; only its corridor-rating method is followed, implemented in our own code"
+  note: "The catalogue page lists the 2014 edition as withdrawn; a later edition was not checked."
