@@ -78,3 +78,24 @@ iso18571:
   url: "https://standards.iteh.ai/catalog/standards/iso/548d1a60-8925-48ef-a5e9-0f4d0f13d157/iso-ts-18571-2014"
   licence: "proprietary standard; only its corridor-rating method is followed, implemented in our own code"
   note: "The catalogue page lists the 2014 edition as withdrawn; a later edition was not checked."
+
+barrett2016:
+  reference: "Barrett J.M. (2016) cervical spine model 'cspine2016' (M.Sc. work, University of Waterloo): landmark, ligament and muscle coordinates, github.com/jefferybarrett/cspinemodel at commit 6907bbef80e785a87321843eb67b17bb9db11f86."
+  url: "https://github.com/jefferybarrett/cspinemodel"
+  licence: "no licence in the repository: numbers used as facts with attribution; the author's permission is needed before a release ships them"
+  note: "Copies with frame mapping in ../shared/sources/anatomy/barrett2016_*.csv; mapped into the seed frame by model_specs/derive/anatomy.py."
+
+mattucci2015:
+  reference: "Mattucci S.F.E., Cronin D.S. (2015) A method to characterize average cervical spine ligament response based on raw data sets for implementation into injury biomechanics models. J Mech Behav Biomed Mater 41:251-260, doi:10.1016/j.jmbbm.2014.09.023."
+  url: "https://doi.org/10.1016/j.jmbbm.2014.09.023"
+  licence: "copyrighted paper; parameters used as facts with attribution"
+  note: "Average-curve parameters as typed in ARCGen's TestCase_MattucciLigaments.m (see arcgen); SECONDARY, not checked against the paper. Raw curves reportedly from Mattucci et al. 2012."
+
+arcgen:
+  reference: "Hartlen D.C., Cronin D.S. (2022) Arc-length re-parametrization and signal registration to determine a characteristic average and statistical response corridors of biomechanical data. Front Bioeng Biotechnol 10:843148; repository github.com/IMMC-UWaterloo/ARCGen at commit 3c1aa1724ddaf74ca95eec1fd00f22d8ee3eb386 (data only taken)."
+  url: "https://github.com/IMMC-UWaterloo/ARCGen"
+  licence: "GPL-3.0 repository; only data (NHTSA public NBDL data, Mattucci ligament data and parameters) were taken, no code"
+
+headneck_design:
+  reference: "headneck project design notes (../shared/DESIGN.md): measured MuJoCo 4 behaviour of contacts and solvers on a synthetic 48-dof neck (scout experiments)."
+  note: "Numerical settings, not anatomical data."

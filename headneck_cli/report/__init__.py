@@ -1,0 +1,188 @@
+"""Validation report: results JSON -> self-contained ``index.html`` (figures embedded) and ``report.pdf``.
+
+Reads results only (never re-runs physics): :mod:`.load` reads the folder, :mod:`.figures` draws the seed's
+Figs 14-23, ``templates/report.html.j2`` lays it out. The PDF is printed from the same HTML by WeasyPrint.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from headneck_cli.errors import HeadneckError
+from headneck_cli.report.load import ResultSet, describe_point, fmt, load_results, read_provenance
+
+__all__ = ["render_report", "build_context"]
+
+TITLES = {
+    "segments": ("Motion segments", "seed §7.1, Figs 14-20: C3-C4, C5-C6 and C0-C1-C2, small and large loads"),
+    "spine": ("Whole ligamentous spine", "seed §7.2, Fig. 21: C0-T1, skull fixed, pure moment at T1"),
+    "coupling": ("Coupled motion", "seed §7.3, Fig. 22: lateral bending and axial rotation coupling"),
+    "strength": ("Isometric muscle strength", "seed §7.5, Fig. 23 and Table 6: maximal moments about T1"),
+}
+
+
+def _citations(path: Path | None) -> dict[str, str]:
+    import yaml
+
+    if path is None or not path.is_file():
+        return {}
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except yaml.YAMLError as e:
+        raise HeadneckError(f"not readable YAML ({str(e).splitlines()[0]})", file=str(path)) from None
+    data = data.get("citations", data) if isinstance(data, dict) else {}
+    return {k: (v.get("reference", "") if isinstance(v, dict) else str(v)) for k, v in data.items()}
+
+
+def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Path | None) -> dict:
+    """Everything the template shows, as plain text and numbers (figures excluded)."""
+    m = rs.manifest
+    first = next(iter(rs.protocols.values()))
+    runs = []
+    for name, res in rs.protocols.items():
+        wall = m.protocols[name].wall_seconds if m and name in m.protocols else None
+        steps = [st for c in res.cases for st in c.steps]
+        not_conv = [cs.case for cs in res.solver if not cs.converged]
+        runs.append({
+            "name": name, "file": rs.files[name].name, "wall": fmt(wall) if wall is not None else "–",
+            "cases": len(res.cases), "steps": len(steps), "not_converged": not_conv,
+            "max_residual": fmt(max((cs.residual for cs in res.solver), default=None)),
+        })
+    dashboard, deviations, used = [], [], {}
+    for name, res in rs.protocols.items():
+        failing = {}
+        for c in res.comparisons:
+            used.setdefault(c.dataset, set()).add(name)
+            for p in c.points:
+                if p.within is False:
+                    failing[c.dataset] = failing.get(c.dataset, 0) + 1
+                    deviations.append({"protocol": name, "dataset": c.dataset, "gate": c.gate, "role": c.role,
+                                       "where": " ".join(x for x in (c.level, c.mode, c.quantity) if x),
+                                       "case": c.case or "", **describe_point(c, p)})
+        scored = set()
+        for s in res.scores:
+            scored.add(s.dataset)
+            dashboard.append({"protocol": name, "dataset": s.dataset, "role": s.role, "gate": s.gate,
+                              "points": s.points, "within": s.within, "score": f"{s.score:.2f}", "method": s.method,
+                              "failing": failing.get(s.dataset, 0)})
+        for c in res.comparisons:  # compared but not scored: show, so nothing is hidden
+            if c.dataset not in scored:
+                scored.add(c.dataset)
+                pts = [p for cc in res.comparisons if cc.dataset == c.dataset for p in cc.points]
+                dashboard.append({"protocol": name, "dataset": c.dataset, "role": c.role, "gate": c.gate,
+                                  "points": len(pts), "within": sum(1 for p in pts if p.within), "score": "–",
+                                  "method": "not scored", "failing": failing.get(c.dataset, 0)})
+    deviations.sort(key=lambda d: d["gate"] != "hard")  # hard first, stable within
+    cites = _citations(citations_file)
+    provenance = read_provenance(reference_dir) if reference_dir else []
+    for row in provenance:
+        key = row["citation"]
+        row["reference"] = cites.get(key, "")
+        row["used_in"] = ", ".join(sorted(used.get(row["dataset"], set())))
+    described = {r["dataset"] for r in provenance}
+    missing = sorted(d for d in used if d not in described)
+    roles = {}
+    for d in dashboard:
+        roles.setdefault(d["role"], []).append(d["dataset"])
+    return {
+        "spec_hash": rs.spec_hash,
+        "date": m.date if m else "(no run.json manifest)",
+        "versions": (m.versions if m and m.versions else first.versions),
+        "results_dir": str(rs.results_dir),
+        "manifest": m is not None,
+        "runs": runs,
+        "dashboard": dashboard,
+        "deviations": deviations,
+        "n_hard_dev": sum(1 for d in deviations if d["gate"] == "hard"),
+        "provenance": provenance,
+        "missing_provenance": missing,
+        "reference_dir": str(reference_dir) if reference_dir else "",
+        "roles": {k: sorted(set(v)) for k, v in roles.items()},
+    }
+
+
+def _sections(rs: ResultSet) -> list[dict]:
+    from headneck_cli.report.figures import protocol_figures
+
+    out = []
+    for name, res in rs.protocols.items():
+        title, sub = TITLES.get(name, (name.capitalize(), f"protocol {name!r}"))
+        strength = None
+        if getattr(res, "moments_Nm", None):
+            strength = {"tension": fmt(res.specific_tension_N_per_cm2),
+                        "moments": [(k.replace("_", " "), fmt(v)) for k, v in res.moments_Nm.items()]}
+        cases = [{"id": c.id, "setup": c.setup, "load": f"{c.load_kind} {c.load_axis} at {c.load_point}",
+                  "steps": len(c.steps),
+                  "max_load": fmt(max((abs(s.load) for s in c.steps), default=None)) + (
+                      " N m" if c.load_kind == "moment" else " N")} for c in res.cases]
+        out.append({"name": name, "title": title, "subtitle": sub, "notes": res.notes, "file": rs.files[name].name,
+                    "figures": protocol_figures(name, res), "strength": strength, "cases": cases})
+    return out
+
+
+def _render_html(ctx: dict) -> str:
+    from jinja2 import Environment, FileSystemLoader, StrictUndefined, select_autoescape
+
+    env = Environment(loader=FileSystemLoader(Path(__file__).parent / "templates"),
+                      autoescape=select_autoescape(["html", "j2"]), undefined=StrictUndefined,
+                      trim_blocks=True, lstrip_blocks=True)
+    return env.get_template("report.html.j2").render(**ctx)
+
+
+def _write_pdf(html: str, path: Path) -> int:
+    try:
+        import weasyprint
+    except ImportError:
+        raise HeadneckError("the PDF needs WeasyPrint: pip install weasyprint (or render with pdf=False)",
+                            field="pdf") from None
+    doc = weasyprint.HTML(string=html, base_url=str(path.parent)).render()
+    doc.write_pdf(str(path))
+    return len(doc.pages)
+
+
+def render_report(results_dir: Path, out_dir: Path, *, pdf: bool = True, reference_dir: Path | None = None,
+                  citations_file: Path | None = None) -> dict:
+    """Render ``out_dir/index.html`` (+ ``report.pdf``) from the results in ``results_dir``.
+
+    Written into a temporary folder beside ``out_dir`` and moved in only when complete, so a failure leaves
+    no partial report (an earlier complete report stays). With ``pdf=False`` a stale ``report.pdf`` is removed.
+    ``reference_dir`` (default: the project's ``reference_data/``) supplies the provenance table.
+    Returns ``{"html": Path, "pdf": Path | None, "pdf_pages": int | None, "wall_seconds": float}``.
+    """
+    from headneck_cli import paths
+
+    t0 = time.perf_counter()
+    results_dir, out_dir = Path(results_dir), Path(out_dir)
+    reference_dir = paths.REFERENCE_DATA if reference_dir is None else Path(reference_dir)
+    citations_file = paths.CITATIONS_FILE if citations_file is None else Path(citations_file)
+    rs = load_results(results_dir)
+    ctx = build_context(rs, reference_dir, citations_file)
+    ctx["sections"] = _sections(rs)
+    from headneck_cli import __version__
+
+    ctx["generator"] = f"headneck {__version__}"
+    html = _render_html(ctx)
+    try:
+        out_dir.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.report-", dir=out_dir.parent))
+    except OSError as e:
+        raise HeadneckError(f"cannot write the report here ({e.strerror})", file=str(out_dir)) from None
+    try:
+        (tmp / "index.html").write_text(html, encoding="utf-8")
+        pages = _write_pdf(html, tmp / "report.pdf") if pdf else None
+        out_dir.mkdir(parents=True, exist_ok=True)
+        if not pdf and (out_dir / "report.pdf").exists():
+            (out_dir / "report.pdf").unlink()
+        for name in ("report.pdf", "index.html"):
+            if (tmp / name).exists():
+                os.replace(tmp / name, out_dir / name)
+    except OSError as e:
+        raise HeadneckError(f"cannot write the report here ({e.strerror})", file=str(out_dir)) from None
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return {"html": out_dir / "index.html", "pdf": out_dir / "report.pdf" if pdf else None, "pdf_pages": pages,
+            "wall_seconds": time.perf_counter() - t0}

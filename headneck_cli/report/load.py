@@ -1,0 +1,224 @@
+"""Read a results folder (``run.json`` + one JSON per protocol) and the corridor file headers.
+
+Used by the report and by ``headneck check``; neither re-runs physics. Every bad input raises
+:class:`HeadneckError` naming the file (and the field where pydantic names one).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from headneck_cli.errors import HeadneckError
+from headneck_cli.results import ProtocolResult, StrengthResult
+
+MANIFEST = "run.json"
+# Display order of the known protocols; any other protocol listed in run.json follows alphabetically.
+KNOWN_PROTOCOLS = ("segments", "spine", "coupling", "strength")
+
+
+class ManifestEntry(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    file: str
+    wall_seconds: float | None = None
+
+
+class RunManifest(BaseModel):
+    """``run.json`` written by ``headneck validate all``."""
+
+    model_config = ConfigDict(extra="allow")
+    protocols: dict[str, ManifestEntry]
+    spec_hash: str
+    versions: dict[str, str] = {}
+    date: str
+
+
+@dataclass
+class ResultSet:
+    results_dir: Path
+    manifest: RunManifest | None
+    protocols: dict[str, ProtocolResult] = field(default_factory=dict)  # name -> result, display order
+    files: dict[str, Path] = field(default_factory=dict)  # name -> JSON file
+
+    @property
+    def spec_hash(self) -> str:
+        if self.manifest:
+            return self.manifest.spec_hash
+        return next(iter(self.protocols.values())).spec_hash
+
+
+def _read_json(path: Path) -> object:
+    if not path.is_file():
+        raise HeadneckError("file not found", file=str(path))
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise HeadneckError("not a text (UTF-8) file", file=str(path)) from None
+    except json.JSONDecodeError as e:
+        raise HeadneckError(f"not valid JSON ({e.msg} at line {e.lineno}, column {e.colno})", file=str(path)) from None
+
+
+def _validate(model: type[BaseModel], data: object, path: Path, what: str) -> BaseModel:
+    if not isinstance(data, dict):
+        raise HeadneckError(f"not a {what} (top level is a {type(data).__name__}, expected an object)", file=str(path))
+    try:
+        return model.model_validate(data)
+    except ValidationError as e:
+        err = e.errors()[0]
+        more = f" (and {e.error_count() - 1} more problems)" if e.error_count() > 1 else ""
+        loc = ".".join(str(p) for p in err["loc"]) or None
+        raise HeadneckError(f"not a {what}: {err['msg']}{more}", file=str(path), field=loc) from None
+
+
+def _order(names: list[str]) -> list[str]:
+    known = [p for p in KNOWN_PROTOCOLS if p in names]
+    return known + sorted(n for n in names if n not in KNOWN_PROTOCOLS)
+
+
+def load_protocol(path: Path, name: str) -> ProtocolResult:
+    """One protocol's JSON; ``strength`` is a :class:`StrengthResult`. The ``protocol`` field must match ``name``."""
+    model = StrengthResult if name == "strength" else ProtocolResult
+    result = _validate(model, _read_json(path), path, f"headneck {name!r} results file")
+    if result.protocol != name:
+        raise HeadneckError(f"holds protocol {result.protocol!r}, expected {name!r}", file=str(path), field="protocol")
+    return result
+
+
+def load_results(results_dir: Path) -> ResultSet:
+    """Load ``run.json`` and every protocol it lists; without ``run.json`` take the known protocol files present.
+
+    All results must come from one model: a ``spec_hash`` that differs from the manifest's (or between files)
+    is an error, so a stale file from another run cannot slip into a report or a gate.
+    """
+    results_dir = Path(results_dir)
+    if not results_dir.is_dir():
+        raise HeadneckError("results folder not found", file=str(results_dir))
+    manifest_path = results_dir / MANIFEST
+    manifest = None
+    if manifest_path.exists():
+        manifest = _validate(RunManifest, _read_json(manifest_path), manifest_path, "run.json manifest")
+        if not manifest.protocols:
+            raise HeadneckError("lists no protocols", file=str(manifest_path), field="protocols")
+        files = {n: results_dir / e.file for n, e in manifest.protocols.items()}
+    else:
+        files = {n: results_dir / f"{n}.json" for n in KNOWN_PROTOCOLS if (results_dir / f"{n}.json").exists()}
+        if not files:
+            raise HeadneckError(
+                f"no results here (expected {MANIFEST} or one of {', '.join(p + '.json' for p in KNOWN_PROTOCOLS)})",
+                file=str(results_dir),
+            )
+    rs = ResultSet(results_dir=results_dir, manifest=manifest)
+    for name in _order(list(files)):
+        rs.protocols[name] = load_protocol(files[name], name)
+        rs.files[name] = files[name]
+    ref_hash, ref_file = (manifest.spec_hash, manifest_path) if manifest else (None, None)
+    for name, res in rs.protocols.items():
+        if ref_hash is None:
+            ref_hash, ref_file = res.spec_hash, rs.files[name]
+        elif res.spec_hash != ref_hash:
+            raise HeadneckError(
+                f"spec_hash {res.spec_hash!r} differs from {ref_hash!r} in {ref_file.name} "
+                "(results of different model specs mixed in one folder)",
+                file=str(rs.files[name]),
+                field="spec_hash",
+            )
+    return rs
+
+
+# --- display units (SI inside, degrees and mm only here) -------------------------------------------------------
+
+_DISPLAY = {"m": ("mm", 1e3), "rad": ("deg", 180.0 / math.pi), "Nm": ("N m", 1.0), "N m": ("N m", 1.0)}
+COMPONENT_UNIT = {"AS": "m", "LS": "m", "TNS": "m", "LB": "rad", "FLX": "rad", "AR": "rad"}
+
+
+def display_unit(unit: str) -> tuple[str, float]:
+    """(display unit, factor from the SI value): m -> mm, rad -> deg; anything else unchanged."""
+    return _DISPLAY.get(unit, (unit, 1.0))
+
+
+def to_display(value: float | None, unit: str) -> float | None:
+    return None if value is None else value * display_unit(unit)[1]
+
+
+def fmt(value: float | None, digits: int = 3) -> str:
+    """Compact number text: 3 significant digits, '–' for missing."""
+    if value is None:
+        return "–"
+    if value == 0:
+        return "0"
+    return f"{value:.{digits}g}" if abs(value) >= 1e-3 and abs(value) < 1e5 else f"{value:.2e}"
+
+
+def describe_point(cmp, pt) -> dict[str, str]:
+    """Display text for one compared point (x, model and reference in display units)."""
+    xu, yu = display_unit(cmp.x_unit)[0], display_unit(cmp.y_unit)[0]
+    x, m = to_display(pt.x, cmp.x_unit), to_display(pt.model, cmp.y_unit)
+    mean, sd = to_display(pt.ref_mean, cmp.y_unit), to_display(pt.ref_sd, cmp.y_unit)
+    lo, hi = to_display(pt.ref_lower, cmp.y_unit), to_display(pt.ref_upper, cmp.y_unit)
+    ref = []
+    if mean is not None:
+        ref.append(fmt(mean) + (f" ± {fmt(sd)}" if sd is not None else ""))
+    if lo is not None or hi is not None:
+        ref.append(f"[{fmt(lo)}, {fmt(hi)}]")
+    return {
+        "x": f"{fmt(x)} {xu}".strip(),
+        "x_label": cmp.x_label,
+        "model": f"{fmt(m)} {yu}".strip(),
+        "ref": (" ".join(ref) + f" {yu}").strip() if ref else "–",
+        "z": fmt(pt.z, 2) if pt.z is not None else "",
+        "label": pt.label or "",
+    }
+
+
+# --- corridor file headers (data provenance) ---------------------------------------------------------------
+
+PROVENANCE_KEYS = ("dataset", "citation", "specimens", "how_obtained", "confidence", "role", "gate", "substitutes")
+
+
+def _text(v: object) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, dict):
+        return "; ".join(f"{k}: {_text(x)}" for k, x in v.items())
+    if isinstance(v, list):
+        return ", ".join(_text(x) for x in v)
+    return str(v)
+
+
+def read_provenance(reference_dir: Path) -> list[dict[str, str]]:
+    """Dataset headers of ``reference_dir/**/*.yaml``, read generically (top-level keys of PROVENANCE_KEYS).
+
+    A file holds one dataset (top-level ``dataset``) or several (``datasets:`` a list or mapping of headers).
+    Files without a dataset header (sources.yaml, citations) are skipped; unreadable YAML is an error.
+    """
+    import yaml
+
+    rows: list[dict[str, str]] = []
+    if not reference_dir.is_dir():
+        return rows
+    for path in sorted(reference_dir.rglob("*.y*ml")):
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        except (yaml.YAMLError, UnicodeDecodeError) as e:
+            raise HeadneckError(f"not readable YAML ({str(e).splitlines()[0]})", file=str(path)) from None
+        if not isinstance(data, dict):
+            continue
+        headers = []
+        if "dataset" in data:
+            headers.append(data)
+        sets = data.get("datasets")
+        if isinstance(sets, dict):
+            headers += [{"dataset": k, **v} if isinstance(v, dict) else {"dataset": k} for k, v in sets.items()]
+        elif isinstance(sets, list):
+            headers += [h for h in sets if isinstance(h, dict) and "dataset" in h]
+        for h in headers:
+            row = {k: _text(h.get(k)) for k in PROVENANCE_KEYS}
+            if not row["how_obtained"]:
+                row["how_obtained"] = _text(h.get("method") or h.get("source"))
+            row["file"] = str(path.relative_to(reference_dir))
+            rows.append(row)
+    return rows

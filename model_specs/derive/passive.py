@@ -1,0 +1,457 @@
+"""Steps 2-5: bodies, discs, ligaments and contacts of the default spec, from ../shared/sources.
+
+Every value written carries a `src` key; the records are written to each file's `sources:` block with the
+arithmetic stated. Run from the repository root: `python -m model_specs.derive.passive [--sources PATH]`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from model_specs.derive.anatomy import (
+    SEED_BODIES,
+    barrett_landmark,
+    mirror,
+    read_csv,
+    seed_origins,
+    to_seed,
+)
+
+OUT = Path(__file__).resolve().parents[1] / "default"
+LOWER_LEVELS = ("C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1")
+
+
+def q(value, unit, src):
+    """A Quantity mapping, rounded for readability (mm to 1 um, others to 6 significant digits)."""
+    if isinstance(value, (list, tuple, np.ndarray)):
+        value = [float(f"{float(v):.6g}") if unit != "mm" else round(float(v), 3) for v in value]
+    else:
+        value = float(f"{float(value):.6g}")
+    return {"value": value, "unit": unit, "src": src}
+
+
+def mm(p):
+    return [round(float(v) * 1e3, 3) for v in p]
+
+
+def _plain(obj):
+    """numpy scalars/arrays -> Python floats/lists, recursively (YAML writes plain numbers)."""
+    if isinstance(obj, dict):
+        return {k: _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def dump(path: Path, header: str, data: dict) -> None:
+    data = _plain(data)
+    class _Flow(yaml.SafeDumper):
+        pass
+
+    def _repr_dict(dumper, d):
+        flow = all(not isinstance(v, (dict, list)) or (isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v)) for v in d.values())
+        return dumper.represent_mapping("tag:yaml.org,2002:map", d, flow_style=flow and len(d) <= 6)
+
+    def _repr_list(dumper, lst):
+        return dumper.represent_sequence("tag:yaml.org,2002:seq", lst, flow_style=all(not isinstance(x, (dict, list)) for x in lst))
+
+    _Flow.add_representer(dict, _repr_dict)
+    _Flow.add_representer(list, _repr_list)
+    text = yaml.dump(data, Dumper=_Flow, sort_keys=False, width=140, allow_unicode=True)
+    path.write_text("".join(f"# {line}\n" if line else "#\n" for line in header.strip().splitlines()) + text)
+
+
+# ----------------------------------------------------------------------------------------------- bodies
+def bodies(src: Path) -> dict:
+    rows = {r["body"]: r for r in read_csv(src / "seed_tables" / "table1_inertia_geometry.csv")}
+    sources = {
+        "seed_t1": dict(citation="seed", method="table", confidence="high",
+                        detail="Seed Table 1 (adapted from De Jager 1996): mass, principal inertia about axes parallel to the local frame through the cg (kg cm^2 as printed), origin X/Z in global mm, cg in local mm; transcription ../shared/sources/seed_tables/table1_inertia_geometry.csv"),
+        "seed_t1_ixz": dict(citation="seed", method="assumed", confidence="medium",
+                            detail="Table 1 prints a dash for Ixz of C1-C7; read as zero (principal axes parallel to the local frame, seed 3.3)"),
+        "seed_t1_orient": dict(citation="seed", method="derived", confidence="medium",
+                               detail="Table 1 initial orientation about global y; the sign is not stated. Positive = local z tilted toward +x (flexion sense): the origins' path leans forward at C7 (atan(11.1/34.7) = 17.7 deg between T1 and C6), matching +20.8 deg at C7"),
+        "seed_y0": dict(citation="seed", method="seed_quote", confidence="high",
+                        detail="Mid-sagittal symmetry (seed 2): origins and cgs lie on y = 0; Table 1 gives X and Z only"),
+        "t1_placeholder": dict(citation="seed", method="assumed", confidence="high",
+                               detail="Table 1 gives no T1 mass or inertia (T1 is the fixed base). MuJoCo needs a positive mass for a body that is free in some protocols (spine: skull fixed); 1 g and 1e-8 kg m^2 are numerical placeholders and T1's weight is cancelled by gravity compensation, so they carry no load"),
+        "barrett_visual": dict(citation="barrett2016", method="derived", confidence="medium",
+                               detail="Visual-only ellipsoid inscribed in the bounding box of the body's Barrett 2016 landmarks mapped into the seed frame (model_specs/derive/anatomy.py); no mechanical role"),
+    }
+    lm_rows = read_csv(src / "anatomy" / "barrett2016_landmarks.csv")
+    pts = defaultdict(list)
+    for r in lm_rows:
+        body = "C0" if r["segment"] == "skull" else r["segment"]
+        p = np.array([float(r["x_ours"]), float(r["y_ours"]), float(r["z_ours"])])
+        pts[body] += [to_seed(src, body, p), to_seed(src, body, mirror(p))]
+    out = []
+    for name in SEED_BODIES:
+        r = rows[name]
+        entry = {"name": name}
+        if name == "T1":
+            entry["base"] = True
+            entry["mass"] = q(0.001, "kg", "t1_placeholder")
+            entry["inertia"] = q([1e-4, 1e-4, 1e-4, 0.0], "kg cm^2", "t1_placeholder")
+            entry["cg"] = q([0.0, 0.0, 0.0], "mm", "t1_placeholder")
+            entry["weightless"] = True
+        else:
+            ixz = float(r["Ixz_kgcm2"]) if r["Ixz_kgcm2"] else 0.0
+            entry["mass"] = q(float(r["mass_kg"]), "kg", "seed_t1")
+            entry["inertia"] = q([float(r["Ixx_kgcm2"]), float(r["Iyy_kgcm2"]), float(r["Izz_kgcm2"]), ixz], "kg cm^2",
+                                 "seed_t1" if r["Ixz_kgcm2"] else "seed_t1_ixz")
+            entry["cg"] = q([float(r["cg_x_mm"]), 0.0, float(r["cg_z_mm"])], "mm", "seed_t1")
+        entry["origin"] = q([float(r["origin_X_mm"]), 0.0, float(r["origin_Z_mm"])], "mm", "seed_t1")
+        entry["orientation_y"] = q(float(r["initial_orientation_deg"]), "deg", "seed_t1_orient")
+        p = np.array(pts[name])
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        entry["visual"] = {"centre": q(mm((lo + hi) / 2), "mm", "barrett_visual"),
+                           "radii": q(mm(np.maximum((hi - lo) / 2, 1e-3)), "mm", "barrett_visual")}
+        out.append(entry)
+    return {"sources": sources, "bodies": out}
+
+
+# ------------------------------------------------------------------------------------------------- discs
+def _nightingale(src: Path) -> dict[tuple[str, str], tuple[list[float], list[float]]]:
+    """(level, mode) -> (moment magnitudes Nm, rotation magnitudes deg) of the mean curve, zero start included."""
+    out = defaultdict(lambda: ([], []))
+    for r in read_csv(src / "corridors" / "nightingale2007" / "nightingale2007_corridors_long.csv"):
+        m, th = abs(float(r["moment_mean_digitised_Nm"])), abs(float(r["mean_deg"]))
+        if float(r["moment_Nm"]) == 0.0:
+            continue  # the near-zero start point; the curve starts at (0, 0)
+        out[(r["level"], r["mode"])][0].append(m)
+        out[(r["level"], r["mode"])][1].append(th)
+    return out
+
+
+def discs(src: Path) -> dict:
+    origins = seed_origins(src)
+    orient = {r["body"]: float(r["initial_orientation_deg"]) for r in read_csv(src / "seed_tables" / "table1_inertia_geometry.csv")}
+    t2 = {r["loading_direction"]: r for r in read_csv(src / "seed_tables" / "table2_disc_stiffness_damping.csv")}
+    ng = _nightingale(src)
+    sources = {
+        "seed_t2": dict(citation="seed", method="table", confidence="high",
+                        detail="Seed Table 2: shear (Moroney et al. 1988), tension and compression (Yoganandan et al.) disc stiffness per level, N/mm; damping 1000 Ns/m and 1.5 Nms/rad (De Jager)"),
+        "seed_t2_rot": dict(citation="seed", method="table", confidence="medium",
+                            detail="Seed Table 2 lateral bending 0.33 and axial rotation 0.42 (Moroney et al. 1988); the unit is not printed; read as Nm/deg (the seed quotes Moroney's flexion/extension stiffness in Nm/deg)"),
+        "seed_dyn": dict(citation="seed", method="seed_quote", confidence="high",
+                         detail="Seed section 4: 'the dynamic stiffness of the disc is assumed to be twice the static stiffness'; applied in dynamic runs only"),
+        "disc_centre_rule": dict(citation="seed", method="derived", confidence="medium",
+                                 detail="Disc centre 'approximately at the centre of the space between the upper and lower end plates' (seed 4): midpoint of the two Table 1 origins (vertebral-body centres); disc frame orientation = mean of the two Table 1 orientations"),
+    }
+    for lvl in ("C4-C5", "C6-C7"):
+        for mode in ("flexion", "extension"):
+            sources[f"disc_{mode}_{lvl}"] = dict(
+                citation="nightingale2007", method="derived", confidence="medium",
+                substitutes="Camacho et al. 1997 (SAE 973345) per-level flexion/extension curves, not available",
+                detail=(f"Seed rule (section 4): disc {mode} curve = intact-segment curve / 2. Intact curve = Nightingale et al. 2007 {lvl} "
+                        f"{mode} mean, digitised by the SAFER team (saferhbm/validation, Apache-2.0; ../shared/sources/corridors/nightingale2007); "
+                        "moment halved at each digitised rotation, (0, 0) prepended, linear extrapolation beyond 3.5 Nm with the last segment's slope (assumed). "
+                        "CALIBRATION data: Nightingale 2007 C4-C5/C6-C7 are therefore not independent validation"),
+            )
+    sources["disc_level_assignment"] = dict(
+        citation="nightingale2007", method="assumed", confidence="low",
+        detail="Nightingale 2007 tested C4-C5 and C6-C7 only: C2-C3, C3-C4, C4-C5 and C5-C6 take the C4-C5 curve, C6-C7 and C7-T1 the C6-C7 curve (nearest tested level; C5-C6 with the more flexible C4-C5 curve, as the seed finds C5-C6 slightly more flexible than C3-C4 in flexion/extension)")
+    out = []
+    for i, lvl in enumerate(LOWER_LEVELS):
+        up, lo = lvl.split("-")
+        col = f"k_{lvl}"
+        curve_lvl = "C4-C5" if lvl in ("C2-C3", "C3-C4", "C4-C5", "C5-C6") else "C6-C7"
+        entry = {
+            "level": lvl, "upper": up, "lower": lo,
+            "centre": q(mm(0.5 * (origins[up] + origins[lo])), "mm", "disc_centre_rule"),
+            "orientation_y": q(0.5 * (orient[up] + orient[lo]), "deg", "disc_centre_rule"),
+            "shear_anterior": q(float(t2["Anterior shear"][col]), "N/mm", "seed_t2"),
+            "shear_posterior": q(float(t2["Posterior shear"][col]), "N/mm", "seed_t2"),
+            "shear_lateral": q(float(t2["Lateral shear"][col]), "N/mm", "seed_t2"),
+            "tension": q(float(t2["Tension"][col]), "N/mm", "seed_t2"),
+            "compression": q(float(t2["Compression"][col]), "N/mm", "seed_t2"),
+            "lateral_bending": q(float(t2["Lateral bending"][col]), "Nm/deg", "seed_t2_rot"),
+            "axial_rotation": q(float(t2["Axial rotation"][col]), "Nm/deg", "seed_t2_rot"),
+            "damping_translational": q(float(t2["Tension"]["damping_C2-T1"]), "Ns/m", "seed_t2"),
+            "damping_rotational": q(float(t2["Flexion"]["damping_C2-T1"]), "Nms/rad", "seed_t2"),
+            "dynamic_stiffness_factor": q(2.0, "1", "seed_dyn"),
+            "curve_level": curve_lvl,
+            "curve_level_src": "disc_level_assignment",
+        }
+        for mode in ("flexion", "extension"):
+            m, th = ng[(curve_lvl, mode)]
+            entry[mode] = {"x": [0.0] + [round(v, 4) for v in th], "y": [0.0] + [round(v / 2.0, 4) for v in m],
+                           "x_unit": "deg", "y_unit": "N m", "src": f"disc_{mode}_{curve_lvl}", "extrapolation": "linear"}
+        out.append(entry)
+    return {"sources": sources, "discs": out}
+
+
+# --------------------------------------------------------------------------------------------- ligaments
+def _mattucci_curves(src: Path) -> tuple[dict, dict, dict]:
+    rows = {r["ligament"]: r for r in read_csv(src / "corridors" / "mattucci2015" / "mattucci2015_average_curve_parameters.csv")}
+    curves, failure, sources = {}, {}, {}
+    for name, r in rows.items():
+        c3, c4, m = float(r["C3"]), float(r["C4"]), float(r["m"])
+        d_toe, f_d, c5, d_lin = float(r["d_toe_mm"]), float(r["F_D_N"]), float(r["C5_N_per_mm"]), float(r["d_lin_mm"])
+        a, b, c, d, d_fail = (float(r[k]) for k in ("A", "B", "C", "D", "d_fail_mm"))
+
+        def force(x):
+            if x <= d_toe:
+                return c3 * (math.exp(c4 * x) - 1.0) * x**m
+            if x <= d_lin:
+                return f_d + c5 * (x - d_toe)
+            return a * x**3 + b * x**2 + c * x + d
+
+        xs = sorted(set([round(v, 4) for v in np.linspace(0.0, d_toe, 7)] + [round(d_lin, 4)]
+                        + [round(v, 4) for v in np.linspace(d_lin, d_fail, 5)]))
+        curves[f"mattucci_{name}"] = {"x": [float(x) for x in xs], "y": [round(force(x), 3) for x in xs], "x_unit": "mm", "y_unit": "N",
+                                      "src": f"mattucci_{name}", "extrapolation": "linear"}
+        failure[name] = (d_fail, force(d_fail))
+        sources[f"mattucci_{name}"] = dict(
+            citation="mattucci2015", method="derived", confidence="medium",
+            substitutes="Yoganandan et al. force-deflection curves (seed section 5), not available",
+            detail=(f"Mattucci & Cronin 2015 average {name} curve (C2-T1 pooled, quasi-static), parameters as typed in ARCGen's "
+                    "TestCase_MattucciLigaments.m (SECONDARY, ../shared/sources/corridors/mattucci2015); toe/linear/cubic pieces sampled "
+                    f"at 13 deflections from 0 to d_fail = {d_fail} mm; beyond d_fail the table is extended linearly (failure is not modelled, "
+                    "the run reports elements past d_fail)"))
+    return curves, failure, sources
+
+
+def _barrett_ligaments(src: Path) -> dict[str, list[dict]]:
+    rows = read_csv(src / "anatomy" / "barrett2016_ligaments.csv")
+    by_id = defaultdict(list)
+    for r in rows:
+        by_id[r["lig_id"]].append(r)
+    out = defaultdict(list)
+    for lid, pts in by_id.items():
+        pts.sort(key=lambda r: int(r["point_index"]))
+        segs = tuple("C0" if p["segment"] == "skull" else p["segment"] for p in pts)
+        xyz = [to_seed(src, s, np.array([float(p["x_ours"]), float(p["y_ours"]), float(p["z_ours"])])) for s, p in zip(segs, pts)]
+        midline = all(abs(float(p["x_local_mm"])) < 1e-9 for p in pts)
+        out[pts[0]["ligament"]].append({"id": lid, "segs": segs, "pts": np.array(xyz), "midline": midline})
+    return out
+
+
+def _level(segs: tuple[str, ...]) -> str:
+    order = {b: i for i, b in enumerate(SEED_BODIES)}
+    a, b = sorted(set(segs), key=lambda s: order[s], reverse=True)[:2]
+    return f"{a}-{b}"
+
+
+def ligaments(src: Path) -> dict:
+    curves, failure, sources = _mattucci_curves(src)
+    bl = _barrett_ligaments(src)
+    sources.update({
+        "seed_lig_damping": dict(citation="seed", method="seed_quote", confidence="low",
+                                 detail="Seed section 5: 'constant damping coefficient of 300 kg/s as used by De Jager as an arbitrary starting value'; acts only while taut"),
+        "barrett_midline": dict(citation="barrett2016", method="derived", confidence="medium",
+                                detail="Attachments from Barrett 2016 cspine2016 final_ligament_coordinates (../shared/sources/anatomy/barrett2016_ligaments.csv) mapped by model_specs/derive/anatomy.py; one mid-sagittal element per level = point-wise mean of all Barrett elements of that ligament and level, right-side elements counted with their left mirrors"),
+        "barrett_capsular": dict(citation="barrett2016", method="derived", confidence="medium",
+                                 detail="Lower capsular ligament per side = point-wise mean of Barrett's 15 right-side CL elements of the level (left = mirror)"),
+        "barrett_upper_capsular": dict(citation="barrett2016", method="derived", confidence="medium",
+                                       detail="Upper capsules (seed section 5, Fig. 6): C0-C1 three springs per side = mean of Barrett's 15 CL elements plus the two with the most anterior and most posterior lower attachment; C1-C2 four springs per side = the elements with extreme lower attachment along x (anterior, posterior) and y (medial, lateral)"),
+        "barrett_direct": dict(citation="barrett2016", method="data_file", confidence="medium",
+                               detail="Barrett 2016 element taken as is (right side; left = mirror), mapped by model_specs/derive/anatomy.py"),
+        "barrett_transverse": dict(citation="barrett2016", method="derived", confidence="medium",
+                                   detail="Transverse ligament: Barrett's 3-point path (C1 lateral mass - posterior dens on C2 - C1 lateral mass) made mirror-symmetric (mean of each end with the mirror of the other; dens point on y = 0)"),
+        "upper_curve_homolog": dict(citation="mattucci2015", method="assumed", confidence="low",
+                                    substitutes="Chazal et al. 1985 dimensionless curve scaled by Yoganandan et al. failure data (seed section 5, Fig. 7), not available",
+                                    detail="Upper-cervical ligaments use the Mattucci 2015 curve of their lower-cervical homolog: capsules -> CL; anterior atlanto-occipital membrane -> ALL (continuation of the ALL); posterior atlanto-occipital membrane -> LF (homolog of the ligamentum flavum); tectorial membrane -> PLL (its upward continuation); apical, alar and transverse ligaments -> ALL (no open data; strongest collagen band of the five, low confidence)"),
+    })
+    damping = q(300.0, "kg/s", "seed_lig_damping")
+    out = []
+
+    def add(name, typ, level, segs, pts, curve, src_key):
+        fd, ff = failure[curve.split("_")[1]]
+        out.append({"name": name, "type": typ, "level": level,
+                    "path": [{"body": s, "pos": q(mm(p), "mm", src_key)} for s, p in zip(segs, pts)],
+                    "curve": curve, "damping": damping,
+                    "failure_deflection": q(fd, "mm", curve), "failure_force": q(round(ff, 2), "N", curve)})
+
+    def mean_midline(elems):
+        stack = []
+        for e in elems:
+            stack.append(e["pts"])
+            if not e["midline"]:
+                stack.append(mirror(e["pts"]))
+        p = np.mean(stack, axis=0)
+        p[:, 1] = 0.0
+        return p
+
+    for typ, bname in (("ALL", "ALL"), ("PLL", "PLL"), ("LF", "LF"), ("ISL", "ISL")):
+        for lvl in LOWER_LEVELS:
+            el = [e for e in bl[bname] if _level(e["segs"]) == lvl]
+            add(f"{typ}_{lvl}", typ, lvl, el[0]["segs"], mean_midline(el), f"mattucci_{typ}", "barrett_midline")
+    for lvl in LOWER_LEVELS:
+        el = [e for e in bl["CL"] if _level(e["segs"]) == lvl]
+        p = np.mean([e["pts"] for e in el], axis=0)  # right side (y < 0)
+        add(f"CL_{lvl}_R", "CL", lvl, el[0]["segs"], p, "mattucci_CL", "barrett_capsular")
+        add(f"CL_{lvl}_L", "CL", lvl, el[0]["segs"], mirror(p), "mattucci_CL", "barrett_capsular")
+
+    # upper cervical spine (seed section 5): apical, transverse, alar L/R, tectorial, anterior and posterior membranes, capsules
+    ap = bl["apical ligament"][0]
+    add("apical", "apical", "C0-C2", ap["segs"], mean_midline([ap]), "mattucci_ALL", "barrett_midline")
+    tr = bl["transverse ligament"][0]
+    p = tr["pts"].copy()
+    end = 0.5 * (p[0] + mirror(p[2]))
+    p = np.array([end, [p[1][0], 0.0, p[1][2]], mirror(end)])
+    add("transverse", "transverse", "C1-C2", tr["segs"], p, "mattucci_ALL", "barrett_transverse")
+    al = bl["alar ligament"][0]
+    add("alar_R", "alar", "C0-C2", al["segs"], al["pts"], "mattucci_ALL", "barrett_direct")
+    add("alar_L", "alar", "C0-C2", al["segs"], mirror(al["pts"]), "mattucci_ALL", "barrett_direct")
+    tm = bl["tectoral membrane"]
+    add("tectorial_membrane", "tectorial", "C0-C2", tm[0]["segs"], mean_midline(tm), "mattucci_PLL", "barrett_midline")
+    add("anterior_membrane", "anterior_membrane", "C0-C1", bl["AAOM"][0]["segs"], mean_midline(bl["AAOM"]), "mattucci_ALL", "barrett_midline")
+    add("posterior_membrane", "posterior_membrane", "C0-C1", bl["PAOM"][0]["segs"], mean_midline(bl["PAOM"]), "mattucci_LF", "barrett_midline")
+    for lvl, n in (("C0-C1", 3), ("C1-C2", 4)):
+        el = [e for e in bl["CL"] if _level(e["segs"]) == lvl]
+        lower_idx = [i for i, s in enumerate(el[0]["segs"]) if s == lvl.split("-")[1]][0]
+        att = np.array([e["pts"][lower_idx] for e in el])
+        picks = [("ant", el[int(np.argmax(att[:, 0]))]["pts"]), ("post", el[int(np.argmin(att[:, 0]))]["pts"])]
+        if n == 3:
+            picks.insert(0, ("mid", np.mean([e["pts"] for e in el], axis=0)))
+        else:
+            picks += [("med", el[int(np.argmax(att[:, 1]))]["pts"]), ("lat", el[int(np.argmin(att[:, 1]))]["pts"])]
+        for tag, pts in picks:
+            add(f"CL_{lvl}_{tag}_R", "CL", lvl, el[0]["segs"], pts, "mattucci_CL", "barrett_upper_capsular")
+            add(f"CL_{lvl}_{tag}_L", "CL", lvl, el[0]["segs"], mirror(pts), "mattucci_CL", "barrett_upper_capsular")
+    # the upper ligaments reuse homolog curves: point their curve source at the homolog record too
+    for lig in out:
+        if lig["type"] not in ("ALL", "PLL", "LF", "ISL") and not lig["level"] in LOWER_LEVELS:
+            lig["curve_src"] = "upper_curve_homolog"
+    return {"sources": sources, "curves": curves, "ligaments": out}
+
+
+# ---------------------------------------------------------------------------------------------- contacts
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def contacts(src: Path) -> dict:
+    facets = {(r["segment"], r["facet"]): r for r in read_csv(src / "anatomy" / "barrett2016_facets_derived.csv")}
+
+    def facet(body, which):
+        r = facets[(body, which)]
+        c = to_seed(src, body, np.array([float(r["cx_ours"]), float(r["cy_ours"]), float(r["cz_ours"])]))
+        return c, _unit([float(r["nx_ours"]), float(r["ny_ours"]), float(r["nz_ours"])])
+
+    def width(body, which):
+        """Facet diameter: distance between Barrett's medial and lateral facet-surface landmarks."""
+        tag = "superior" if which == "superior" else "inferior"
+        a = barrett_landmark(src, body, f"{tag} medial facet surface")
+        b = barrett_landmark(src, body, f"{tag} lateral facet surfaec")
+        return float(np.linalg.norm(a - b))
+
+    h = 1e-3  # seed 3.4: height of curvature 1 mm
+    sources = {
+        "seed_facet_cap": dict(citation="seed", method="seed_quote", confidence="high",
+                               detail="Seed 3.4: facet = slice off a sphere, 'height of curvature was taken to be 1 mm'; sphere radius R = (d^2/4 + h^2)/(2h) for chord d and h = 1 mm (derived)"),
+        "barrett_facet_geometry": dict(citation="barrett2016", method="derived", confidence="low",
+                                       substitutes="Panjabi et al. 1993 facet orientation and ellipse diameters and De Jager's positioning rule (seed 3.4), not available",
+                                       detail="Facet centres and outward normals: plane fits through Barrett's three facet landmarks (../shared/sources/anatomy/barrett2016_facets_derived.csv, +-10 deg scatter), mapped by anatomy.py. Pair contact point = midpoint of the upper vertebra's inferior and the lower's superior facet centres; contact normal = normalised difference of the two outward normals; chord d = distance of Barrett's medial and lateral facet-surface landmarks (lower vertebra's superior facet). The convex cap (upper) and the plate (lower) just touch at the initial posture (seed 8.1: 'positioned so they are just touching')"),
+        "plate_thickness": dict(citation="headneck_design", method="assumed", confidence="medium",
+                                detail="Contact plate = thin box 2 mm thick (half 1 mm), half-width d/2; a numerical support for the frictionless plane, no anatomical meaning"),
+        "upper_joint_geometry": dict(citation="barrett2016", method="derived", confidence="low",
+                                     substitutes="Doherty & Heggeness, Kapandji, De Jager and Tominaga upper-cervical facet geometry (seed 3.5), not available",
+                                     detail="Atlanto-occipital: contact point = midpoint of Barrett's occipital condyle (C0) and C1 superior articular surface landmarks, socket floor normal = +z (assumed horizontal at the initial posture); socket = floor plate plus four walls tangent to the concave sphere of depth 1 mm (seed 3.5 'concave sockets', depth as for the atlas anterior facet) at 1/2 chord. Lateral atlanto-axial: 'two articulating convex surfaces' = two caps of radius R touching at the midpoint of Barrett's C1 inferior articular surface and C2 superior facet centre, normal = C2 superior facet normal. Chord for the upper joints = C2 superior facet chord (stand-in, assumed)"),
+        "seed_dens": dict(citation="seed", method="seed_quote", confidence="medium",
+                          detail="Seed 3.5: dens facet centre on the anterior surface of the dens 18.4 mm above the C2 vertebral origin at -13 deg to the vertical (Doherty & Heggeness); x from Barrett's 'anterior dens' landmark; normal = +x rotated by -13 deg about y (forward and up; sign inferred); C1 anterior facet concave, depth 1 mm, modelled as a plate"),
+        "dens_chord": dict(citation="seed", method="assumed", confidence="low",
+                           detail="Dens facet height/width (Doherty & Heggeness, Xu; seed 3.5) not available: chord 10 mm assumed"),
+        "contact_solver": dict(citation="headneck_design", method="assumed", confidence="medium",
+                               detail="Frictionless (condim 1), explicit pairs only. solref time constant 2 ms (static; DESIGN.md scout: >= 1 ms or the LM static solve stalls) and 0.2 ms = 2 dt (dynamic, dt 0.1 ms); solimp (0.99, 0.999, 1e-4) m (DESIGN.md scout: about 1 um penetration at 500 N)"),
+    }
+    pairs = []
+
+    def cap_on_plate(name, kind, level, upper, lower, p, n, d, cap_src, geo_src):
+        """Convex sphere cap on `upper` touching a plate on `lower` at p; n points from lower to upper."""
+        R = (d * d / 4 + h * h) / (2 * h)
+        pairs.append({
+            "name": name, "kind": kind, "level": level,
+            "convex": {"body": upper, "shape": "sphere", "centre": q(mm(p + n * R), "mm", geo_src), "radius": q(R * 1e3, "mm", cap_src)},
+            "plate": {"body": lower, "shape": "box", "centre": q(mm(p - n * 1e-3), "mm", geo_src), "normal": q(list(np.round(n, 6)), "1", geo_src),
+                      "half_size": q([d / 2 * 1e3, d / 2 * 1e3, 1.0], "mm", "plate_thickness")},
+        })
+
+    for lvl in LOWER_LEVELS:
+        up, lo = lvl.split("-")
+        cu, nu = facet(up, "inferior")
+        cl, nl = facet(lo, "superior")
+        d = width(lo, "superior")
+        for side, m in (("R", lambda v: v), ("L", mirror)):
+            p = m(0.5 * (cu + cl))
+            n = _unit(m(nl - nu))
+            cap_on_plate(f"facet_{lvl}_{side}", "facet", lvl, up, lo, p, n, d, "seed_facet_cap", "barrett_facet_geometry")
+
+    d_up = width("C2", "superior")
+    # atlanto-axial lateral joints: two convex caps
+    c2s, n2s = facet("C2", "superior")
+    c1i = to_seed(src, "C1", barrett_landmark(src, "C1", "inferior articular surface"))
+    R = (d_up * d_up / 4 + h * h) / (2 * h)
+    for side, m in (("R", lambda v: v), ("L", mirror)):
+        p = m(0.5 * (c1i + c2s))
+        n = _unit(m(n2s))
+        pairs.append({"name": f"atlanto_axial_{side}", "kind": "atlanto_axial", "level": "C1-C2",
+                      "convex": {"body": "C1", "shape": "sphere", "centre": q(mm(p + n * R), "mm", "upper_joint_geometry"), "radius": q(R * 1e3, "mm", "seed_facet_cap")},
+                      "counter": {"body": "C2", "shape": "sphere", "centre": q(mm(p - n * R), "mm", "upper_joint_geometry"), "radius": q(R * 1e3, "mm", "seed_facet_cap")}})
+    # atlanto-occipital: condyle sphere in a socket of a floor and four walls
+    cond = to_seed(src, "C0", barrett_landmark(src, "C0", "occipital condyle"))
+    c1s = to_seed(src, "C1", barrett_landmark(src, "C1", "superior articular surface"))
+    R = (d_up * d_up / 4 + h * h) / (2 * h)
+    for side, m in (("R", lambda v: v), ("L", mirror)):
+        p = m(0.5 * (cond + c1s))
+        centre = p + np.array([0.0, 0.0, R])
+        cap_on_plate(f"atlanto_occipital_{side}_floor", "atlanto_occipital", "C0-C1", "C0", "C1", p, np.array([0.0, 0.0, 1.0]), d_up,
+                     "seed_facet_cap", "upper_joint_geometry")
+        for wall, direction in (("ant", [1, 0, 0]), ("post", [-1, 0, 0]), ("lat", m(np.array([0, -1.0, 0]))), ("med", m(np.array([0, 1.0, 0])))):
+            direction = np.asarray(direction, dtype=float)
+            # wall tangent point at a quarter chord from the floor centre on the concave sphere (centre `centre`, radius R)
+            s = d_up / 4
+            t = centre + R * _unit(direction * s + np.array([0, 0, -math.sqrt(R * R - s * s)]))
+            nw = _unit(centre - t)
+            pairs.append({"name": f"atlanto_occipital_{side}_{wall}", "kind": "atlanto_occipital", "level": "C0-C1",
+                          "convex_of": f"atlanto_occipital_{side}_floor",
+                          "plate": {"body": "C1", "shape": "box", "centre": q(mm(t - nw * 1e-3), "mm", "upper_joint_geometry"),
+                                    "normal": q(list(np.round(nw, 6)), "1", "upper_joint_geometry"),
+                                    "half_size": q([d_up / 4 * 1e3, d_up / 4 * 1e3, 1.0], "mm", "plate_thickness")}})
+    # atlanto-odontoid: dens cap (C2) against the anterior arch plate (C1)
+    c2o = seed_origins(src)["C2"]
+    ant_dens = to_seed(src, "C2", barrett_landmark(src, "C2", "anterior dens"))
+    p = np.array([ant_dens[0], 0.0, c2o[2] + 18.4e-3])
+    th = math.radians(-13.0)
+    n_dens = np.array([math.cos(th), 0.0, -math.sin(th)])
+    cap_on_plate("atlanto_odontoid", "atlanto_odontoid", "C1-C2", "C2", "C1", p, -n_dens, 10e-3, "seed_facet_cap", "seed_dens")
+    pairs[-1]["convex"]["centre"]["src"] = "seed_dens"
+    pairs[-1]["plate"]["half_size"]["src"] = "dens_chord"
+    pairs[-1]["convex"]["radius"]["src"] = "dens_chord"
+    solver = {"condim": 1,
+              "solref_static": q([0.002, 1.0], "1", "contact_solver"),
+              "solref_dynamic": q([0.0002, 1.0], "1", "contact_solver"),
+              "solimp": q([0.99, 0.999, 0.0001], "1", "contact_solver")}
+    return {"sources": sources, "solver": solver, "pairs": pairs}
+
+
+HEADERS = {
+    "bodies.yaml": "Rigid bodies of the head-neck model (seed section 3, Table 1). Positions: global frame at the initial posture (T1 frame:\nx forward, y left, z up). Generated by `python -m model_specs.derive.passive`; edit the script, not this file.",
+    "discs.yaml": "Intervertebral discs C2-C3 .. C7-T1 as 6-dof bushings (seed section 4, Table 2). Flexion/extension: non-linear tables\n(rotation deg -> moment N m, magnitudes), from the seed's rule 'intact-segment curve / 2' on Nightingale 2007 (the seed's Camacho 1997 is\nnot available). Generated by `python -m model_specs.derive.passive`.",
+    "ligaments.yaml": "Ligaments (seed section 5): 6 per lower level (ALL, PLL, LF, ISL, CL L/R) and the upper set. Tension-only tables\n(deflection mm -> force N), damping while taut, rest length = element length at the initial posture (no pre-strain).\nGenerated by `python -m model_specs.derive.passive`.",
+    "contacts.yaml": "Frictionless facet and upper-cervical contacts (seed sections 3.4, 3.5) as explicit MuJoCo pairs.\nGenerated by `python -m model_specs.derive.passive`.",
+}
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--sources", type=Path, default=Path(__file__).resolve().parents[3] / "shared" / "sources")
+    args = ap.parse_args(argv)
+    src = args.sources
+    for fname, fn in (("bodies.yaml", bodies), ("discs.yaml", discs), ("ligaments.yaml", ligaments), ("contacts.yaml", contacts)):
+        dump(OUT / fname, HEADERS[fname], fn(src))
+        print("wrote", OUT / fname)
+
+
+if __name__ == "__main__":
+    main()
