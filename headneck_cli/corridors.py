@@ -252,11 +252,15 @@ def _check(cs: CorridorSet, path: Path, citations: dict[str, Citation]) -> None:
         if src.citation not in citations:
             fail(f"sources.{sid}.citation", f"citation key {src.citation!r} not found in citations.yaml")
     seen: set[str] = set()
+    keys: set[tuple[str, str, str]] = set()
     for s in cs.series:
         where = f"series[{s.id}]"
         if s.id in seen:
             fail(f"{where}.id", "duplicate series id")
         seen.add(s.id)
+        if (s.level, s.mode, s.quantity) in keys:
+            fail(f"{where}.mode", "another series has the same level, mode and quantity (comparisons could not tell them apart)")
+        keys.add((s.level, s.mode, s.quantity))
         if s.src not in cs.sources:
             fail(f"{where}.src", f"source key {s.src!r} not defined under sources")
         if s.quantity not in QUANTITY_DIMENSION:
