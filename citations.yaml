@@ -99,3 +99,9 @@ arcgen:
 headneck_design:
   reference: "headneck project design notes (../shared/DESIGN.md): measured MuJoCo 4 behaviour of contacts and solvers on a synthetic 48-dof neck (scout experiments)."
   note: "Numerical settings, not anatomical data."
+
+mortensen2018:
+  reference: "Mortensen J.D., Vasavada A.N., Merryweather A.S. (2018) The inclusion of hyoid muscles improve moment generating capacity and dynamic simulations in musculoskeletal models of the head and neck. PLOS ONE 13(6):e0199912. Muscle geometry lineage: Vasavada A.N., Li S., Delp S.L. (1998) Influence of muscle morphometry and moment arms on the moment-generating capacity of human neck muscles. Spine 23(4):412-422."
+  url: "https://doi.org/10.1371/journal.pone.0199912"
+  licence: "OpenSim model copy in github.com/mjhmilla/kinematicPassengerModel (MIT); numbers used as facts with attribution"
+  note: "HYOID model files at commits 5096f5537c26 (scaled copy, un-scaled by the sources team) and 1c9e37c0943c (reference copy); ../shared/sources/anatomy/hyoid_*.csv."
