@@ -13,7 +13,9 @@ The gate file (``gates/default.yaml``, versioned) holds one entry per hard datas
         reason: "why this threshold"
 
 A hard dataset is one whose Score says ``gate: hard`` (set by the corridor file). Thresholds are checked per
-(protocol, dataset) score; a dataset scored by two protocols is two hard datasets. Bad input -- unreadable or
+hard Score entry: a dataset scored by two protocols, or with two kinds of points (scoring gives one Score per
+dataset, role, gate and kind), counts once per entry and each entry must meet the threshold; its soft entries
+are reported, not gated. Bad input -- unreadable or
 foreign results, a gate entry for an unknown or soft dataset, a hard dataset without an entry, a placeholder
 without thresholds -- raises HeadneckError (exit 2).
 """
@@ -93,11 +95,13 @@ def load_gate(path: Path) -> GateFile:
         raise HeadneckError(err["msg"], file=str(path), field=".".join(str(p) for p in err["loc"]) or None) from None
 
 
-def _point_lines(rs: ResultSet, protocol: str, dataset: str) -> list[str]:
+def _point_lines(rs: ResultSet, protocol: str, score: Score) -> list[str]:
+    """The out-of-corridor points behind one hard score (same dataset, role and gate)."""
     lines = []
     fname = rs.files[protocol].name
+    dataset = score.dataset
     for c in rs.protocols[protocol].comparisons:
-        if c.dataset != dataset:
+        if (c.dataset, c.role, c.gate) != (score.dataset, score.role, score.gate):
             continue
         for p in c.points:
             has_ref = p.ref_mean is not None or p.ref_lower is not None or p.ref_upper is not None
@@ -125,10 +129,10 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
         if not matches:
             raise HeadneckError(f"unknown dataset: no results file scores it (scored: {', '.join(known) or 'none'})",
                                 file=gp, field=f"datasets.{ds}")
-        soft = [n for n, s in matches if s.gate != "hard"]
-        if soft:
-            raise HeadneckError(f"dataset is soft in {rs.files[soft[0]].name} (reported only); soft data cannot "
-                                "gate: remove the entry or make the corridor hard", file=gp, field=f"datasets.{ds}")
+        if not any(s.gate == "hard" for _, s in matches):
+            raise HeadneckError(f"dataset is soft in {rs.files[matches[0][0]].name} (reported only); soft data "
+                                "cannot gate: remove the entry or make the corridor hard", file=gp,
+                                field=f"datasets.{ds}")
         if entry.min_fraction_within is None and entry.min_score is None:
             raise HeadneckError("no threshold set (placeholder): set min_fraction_within and/or min_score from the "
                                 "model's measured state", file=gp, field=f"datasets.{ds}")
@@ -150,7 +154,7 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
             v.why.append(f"score {s.score:.3f} < min_score {entry.min_score:g}")
         v.passed = not v.why
         if not v.passed:
-            v.failing_points = _point_lines(rs, name, s.dataset)
+            v.failing_points = _point_lines(rs, name, s)
         verdicts.append(v)
     not_converged = []
     if gate.require_converged:
@@ -168,11 +172,11 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
             f"min_fraction_within {v.entry.min_fraction_within:g}" if v.entry.min_fraction_within is not None else "",
             f"min_score {v.entry.min_score:g}" if v.entry.min_score is not None else "") if x)
         if v.passed:
-            lines.append(f"ok   {v.dataset} ({v.protocol}): within {v.score.within}/{v.score.points}, "
+            lines.append(f"ok   {v.dataset} ({v.protocol}, {v.score.role}): within {v.score.within}/{v.score.points}, "
                          f"score {v.score.score:.3f} ({thr})")
         else:
             lines += v.failing_points
-            lines.append(f"FAIL {v.dataset} ({v.protocol}): {'; '.join(v.why)} (reason for threshold: "
+            lines.append(f"FAIL {v.dataset} ({v.protocol}, {v.score.role}): {'; '.join(v.why)} (reason for threshold: "
                          f"{v.entry.reason})")
     lines += not_converged
     failing = sum(1 for v in verdicts if not v.passed)

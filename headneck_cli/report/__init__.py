@@ -54,34 +54,37 @@ def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Pat
         })
     dashboard, deviations, used = [], [], {}
     for name, res in rs.protocols.items():
-        failing = {}
+        failing: dict[tuple, int] = {}  # (dataset, role, gate) -> points outside
         for c in res.comparisons:
             used.setdefault(c.dataset, set()).add(name)
             for p in c.points:
                 if p.within is False:
-                    failing[c.dataset] = failing.get(c.dataset, 0) + 1
+                    key = (c.dataset, c.role, c.gate)
+                    failing[key] = failing.get(key, 0) + 1
                     deviations.append({"protocol": name, "dataset": c.dataset, "gate": c.gate, "role": c.role,
                                        "where": " ".join(x for x in (c.level, c.mode, c.quantity) if x),
                                        "case": c.case or "", **describe_point(c, p)})
         scored = set()
         for s in res.scores:
-            scored.add(s.dataset)
+            key = (s.dataset, s.role, s.gate)
+            first_score = key not in scored  # a dataset may have several scores (one per kind): count misses once
+            scored.add(key)
             dashboard.append({"protocol": name, "dataset": s.dataset, "role": s.role, "gate": s.gate,
                               "points": s.points, "within": s.within, "score": f"{s.score:.2f}", "method": s.method,
-                              "failing": failing.get(s.dataset, 0)})
+                              "failing": failing.get(key, 0) if first_score else "″"})
         for c in res.comparisons:  # compared but not scored: show, so nothing is hidden
-            if c.dataset not in scored:
-                scored.add(c.dataset)
-                pts = [p for cc in res.comparisons if cc.dataset == c.dataset for p in cc.points]
+            key = (c.dataset, c.role, c.gate)
+            if key not in scored:
+                scored.add(key)
+                pts = [p for cc in res.comparisons if (cc.dataset, cc.role, cc.gate) == key for p in cc.points]
                 dashboard.append({"protocol": name, "dataset": c.dataset, "role": c.role, "gate": c.gate,
                                   "points": len(pts), "within": sum(1 for p in pts if p.within), "score": "–",
-                                  "method": "not scored", "failing": failing.get(c.dataset, 0)})
+                                  "method": "not scored", "failing": failing.get(key, 0)})
     deviations.sort(key=lambda d: d["gate"] != "hard")  # hard first, stable within
     cites = _citations(citations_file)
     provenance = read_provenance(reference_dir) if reference_dir else []
     for row in provenance:
-        key = row["citation"]
-        row["reference"] = cites.get(key, "")
+        row["references"] = [(k, cites.get(k, "(not in citations.yaml)")) for k in row["citations"]]
         row["used_in"] = ", ".join(sorted(used.get(row["dataset"], set())))
     described = {r["dataset"] for r in provenance}
     missing = sorted(d for d in used if d not in described)
@@ -139,8 +142,26 @@ def _write_pdf(html: str, path: Path) -> int:
     except ImportError:
         raise HeadneckError("the PDF needs WeasyPrint: pip install weasyprint (or render with pdf=False)",
                             field="pdf") from None
-    doc = weasyprint.HTML(string=html, base_url=str(path.parent)).render()
-    doc.write_pdf(str(path))
+    import logging
+
+    class _Errors(logging.Handler):  # WeasyPrint logs (does not raise) e.g. an image it cannot decode
+        def __init__(self):
+            super().__init__(logging.ERROR)
+            self.messages: list[str] = []
+
+        def emit(self, record):
+            self.messages.append(record.getMessage())
+
+    errors, logger = _Errors(), logging.getLogger("weasyprint")
+    logger.addHandler(errors)
+    try:
+        doc = weasyprint.HTML(string=html, base_url=str(path.parent)).render()
+        doc.write_pdf(str(path))
+    finally:
+        logger.removeHandler(errors)
+    if errors.messages:
+        raise HeadneckError(f"PDF rendering failed ({len(errors.messages)} errors): {errors.messages[0][:200]}",
+                            file=str(path.name))
     return len(doc.pages)
 
 

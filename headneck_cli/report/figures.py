@@ -30,7 +30,7 @@ MOTION_NAMES = {
 }
 _LEVEL_ORDER = ["C0-C1", "C1-C2", "C0-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
 _MARKERS = ["x", "D", "^", "d", "s", "o", "v", "<", ">", "P"]
-_COLOURS = ["#1f4e79", "#b5651d", "#2e7d32", "#7b1fa2", "#c62828", "#00838f", "#5d4037", "#455a64", "#ad1457"]
+_COLOURS = ["#1f4e79", "#b5651d", "#2e7d32", "#7b1fa2", "#00838f", "#5d4037", "#455a64", "#8d6e00", "#3949ab"]
 _REF = "#222222"
 _OUT = "#d62728"
 
@@ -41,6 +41,15 @@ def _style(level: str) -> dict:
     seed = {"C3-C4": ("x", "--"), "C5-C6": ("D", "-"), "C0-C1": ("^", "--"), "C1-C2": ("d", "-")}
     marker, ls = seed.get(level, (_MARKERS[i % len(_MARKERS)], "-"))
     return {"marker": marker, "ls": ls, "color": _COLOURS[i % len(_COLOURS)]}
+
+
+_FILLED = {"x": "s", "+": "P"}  # seed: C3-C4 x, its main rotation a solid square
+
+
+def _handle(st: dict):
+    from matplotlib.lines import Line2D
+
+    return Line2D([], [], marker=st["marker"], color=st["color"], mfc="none", ls="none", ms=6)
 
 
 def _level_key(level: str) -> tuple:
@@ -146,13 +155,16 @@ def small_load_figures(res: ProtocolResult) -> list[dict]:
                     unit, f = display_unit(COMPONENT_UNIT[comp])
                     target = ax if unit == "mm" else ax2
                     main = comp == case.load_axis
-                    h = target.plot(k + dx, v * f, st["marker"], color=st["color"], ms=7 if main else 5,
-                                    mfc=st["color"] if main else "none", zorder=3)[0]
-                    seen_levels.setdefault(level, h)
+                    marker = _FILLED.get(st["marker"], st["marker"]) if main else st["marker"]
+                    target.plot(k + dx, v * f, marker, color=st["color"], ms=7 if main else 5,
+                                mfc=st["color"] if main else "none", zorder=3)
+                    seen_levels.setdefault(level, _handle(st))
                     for c, p in _refs_at(idx, case.id, level, comp, step.load):
                         _draw_ref(target, k + dx, c, p, f)
                         has_ref = True
-            for a in (ax, ax2):
+            for a in (ax, ax2):  # symmetric limits put both zeros on one line
+                lim = max([abs(v) for v in a.get_ylim()] + [1e-6]) * 1.1
+                a.set_ylim(-lim, lim)
                 a.axhline(0, color="#999", lw=0.5)
                 a.tick_params(labelsize=7)
             ax.axvline(2.5, color="#bbb", lw=0.6, ls=":")
@@ -175,7 +187,7 @@ def small_load_figures(res: ProtocolResult) -> list[dict]:
         figs.append(_out(fig, f"Main and coupled displacements, {what} loads of {mag:g} {_load_unit(kind)}",
                          "Each panel is one load direction; the six displacement components of the upper vertebra "
                          "(translations left axis, mm; rotations right axis, deg) at the largest load. The main "
-                         "component has a filled marker. Reference data in black where a dataset gives them "
+                         "component has a filled marker (a square for x). Reference data in black where a dataset gives them "
                          "(seed Figs 14-16).", legend_rows=math.ceil(len(labels) / 6)))
     return figs
 
@@ -351,23 +363,59 @@ def strength_figures(res) -> list[dict]:
                  f"{getattr(res, 'specific_tension_N_per_cm2', float('nan')):g} N/cm² (seed Fig. 23).")]
 
 
+def _point_panel(ax, cmps: list[Comparison], colour: str):
+    """Single-point comparisons of one unit side by side: model (black dot) against reference (mean ± SD / range)."""
+    yu, yf = display_unit(cmps[0].y_unit)
+    labels = []
+    for i, c in enumerate(cmps):
+        p = c.points[0]
+        if p.model is not None:
+            ax.plot(i, p.model * yf, "x" if p.within is False else "o", color=_OUT if p.within is False else "black",
+                    ms=6, mew=1.5, zorder=4)
+        _draw_ref(ax, i + 0.12, c, p, yf)
+        xu, xf = display_unit(c.x_unit)
+        at = p.label or (f"{p.x * xf:g} {xu}" if xu not in ("1", "") else f"{p.x:g}")
+        labels.append(f"{c.level} {c.mode}\n{c.quantity} @ {at}")
+    ax.axhline(0, color="#999", lw=0.5)
+    ax.set_xlim(-0.6, len(cmps) - 0.4)
+    ax.set_xticks(range(len(cmps)), labels, fontsize=6, rotation=25 if len(cmps) > 3 else 0, ha="right"
+                  if len(cmps) > 3 else "center")
+    ax.set_ylabel(yu if yu not in ("1", "") else "value", fontsize=7)
+    ax.tick_params(labelsize=7)
+
+
 def comparison_figures(res: ProtocolResult, per_figure: int = 12) -> list[dict]:
-    """Every comparison of the protocol, model against reference, one figure per dataset (split when large)."""
+    """Every comparison of the protocol, model against reference, one figure per dataset (split when large).
+
+    Curves (several points) get a panel each; single-point comparisons share one panel per unit.
+    """
     by_ds: dict = defaultdict(list)
     for c in res.comparisons:
         by_ds[c.dataset].append(c)
     figs = []
     for ds, cmps in by_ds.items():
-        for start in range(0, len(cmps), per_figure):
-            chunk = cmps[start:start + per_figure]
-            fig, axes = _figure(len(chunk), ncols=3, row_height=2.1)
-            for ax, c in zip(axes, chunk):
+        singles: dict = defaultdict(list)
+        curves = []
+        for c in cmps:
+            if len(c.points) == 1:
+                singles[display_unit(c.y_unit)[0]].append(c)
+            else:
+                curves.append(c)
+        panels = [("curve", c) for c in curves] + [("points", g) for g in singles.values()]
+        c0 = cmps[0]
+        for start in range(0, len(panels), per_figure):
+            chunk = panels[start:start + per_figure]
+            only_points = all(kind == "points" for kind, _ in chunk)
+            fig, axes = _figure(len(chunk), ncols=1 if only_points else 3, row_height=2.4 if only_points else 2.1)
+            for ax, (kind, c) in zip(axes, chunk):
+                if kind == "points":
+                    _point_panel(ax, c, "#1f77b4")
+                    continue
                 xu, xf = display_unit(c.x_unit)
                 yu, yf = display_unit(c.y_unit)
                 pts = sorted(c.points, key=lambda p: p.x)
                 mod = [(p.x * xf, p.model * yf) for p in pts if p.model is not None]
-                ax.plot([m[0] for m in mod], [m[1] for m in mod], "o-" if len(mod) > 1 else "o", color="black",
-                        ms=3.5, lw=1.2)
+                ax.plot([m[0] for m in mod], [m[1] for m in mod], "o-", color="black", ms=3.5, lw=1.2)
                 _curve_overlays(ax, [c], {ds: "#1f77b4"}, yf)
                 if any(p.label for p in pts):
                     ax.set_xticks([p.x * xf for p in pts], [p.label or "" for p in pts], fontsize=6, rotation=20)
@@ -375,11 +423,12 @@ def comparison_figures(res: ProtocolResult, per_figure: int = 12) -> list[dict]:
                 ax.set_ylabel(f"{c.quantity} ({yu})" if yu not in ("1", "") else c.quantity, fontsize=7)
                 ax.set_title(f"{c.level} · {c.mode}", fontsize=8)
                 ax.tick_params(labelsize=7)
-            part = f" ({start // per_figure + 1}/{math.ceil(len(cmps) / per_figure)})" if len(cmps) > per_figure else ""
-            c0 = cmps[0]
+            n = math.ceil(len(panels) / per_figure)
+            part = f" ({start // per_figure + 1}/{n})" if n > 1 else ""
             figs.append(_out(fig, f"{ds}: model against reference{part}",
-                             f"Dataset {ds} ({c0.role}, {c0.gate} gate). Model in black; reference mean dashed, "
-                             "± SD as error bars, corridor or range shaded; model points outside marked x."))
+                             f"Dataset {ds} ({c0.role}, {c0.gate} gate). Model in black (x in red: outside the "
+                             "reference); reference mean dashed or as a bar, ± SD as error bars, corridor or range "
+                             "shaded or as a capped bar."))
     return figs
 
 

@@ -176,28 +176,50 @@ def describe_point(cmp, pt) -> dict[str, str]:
 
 # --- corridor file headers (data provenance) ---------------------------------------------------------------
 
-PROVENANCE_KEYS = ("dataset", "citation", "specimens", "how_obtained", "confidence", "role", "gate", "substitutes")
-
 
 def _text(v: object) -> str:
     if v is None:
         return ""
     if isinstance(v, dict):
-        return "; ".join(f"{k}: {_text(x)}" for k, x in v.items())
+        return "; ".join(f"{k}: {_text(x)}" for k, x in v.items() if x is not None)
     if isinstance(v, list):
         return ", ".join(_text(x) for x in v)
     return str(v)
 
 
-def read_provenance(reference_dir: Path) -> list[dict[str, str]]:
-    """Dataset headers of ``reference_dir/**/*.yaml``, read generically (top-level keys of PROVENANCE_KEYS).
+def _specimens(v: object) -> str:
+    """``{n, type, note}`` (headneck_cli.corridors.Specimens) as 'n = 16, cadaveric ...'; anything else as text."""
+    if isinstance(v, dict) and ("n" in v or "type" in v):
+        n = v.get("n")
+        head = ", ".join(x for x in (f"n = {n}" if n is not None else "n not stated", _text(v.get("type"))) if x)
+        return head + (f" ({v['note']})" if v.get("note") else "")
+    return _text(v)
 
-    A file holds one dataset (top-level ``dataset``) or several (``datasets:`` a list or mapping of headers).
-    Files without a dataset header (sources.yaml, citations) are skipped; unreadable YAML is an error.
+
+def _overrides(header: dict) -> str:
+    """Series whose role or gate differs from the file's, grouped: 'C4-C5, C6-C7: calibration / soft'."""
+    groups: dict[tuple, list[str]] = {}
+    for s in header.get("series") or []:
+        if not isinstance(s, dict):
+            continue
+        role, gate = s.get("role") or header.get("role"), s.get("gate") or header.get("gate")
+        if (role, gate) != (header.get("role"), header.get("gate")):
+            name = " ".join(str(x) for x in (s.get("level"), s.get("mode")) if x) or str(s.get("id", "?"))
+            if name not in groups.setdefault((role, gate), []):
+                groups[(role, gate)].append(name)
+    return "; ".join(f"{', '.join(names)}: {r} / {g}" for (r, g), names in groups.items())
+
+
+def read_provenance(reference_dir: Path) -> list[dict]:
+    """Dataset headers of ``reference_dir/**/*.yaml``, read generically (not validated: that is corridors.py's job).
+
+    Knows the corridor schema's header keys (dataset, title, citations, specimens, how_obtained, confidence,
+    role, gate, gate_rationale, substitutes, series[].role/gate) and tolerates a singular ``citation`` or a
+    ``datasets:`` list. Files without a ``dataset`` key are skipped; unreadable YAML is an error.
     """
     import yaml
 
-    rows: list[dict[str, str]] = []
+    rows: list[dict] = []
     if not reference_dir.is_dir():
         return rows
     for path in sorted(reference_dir.rglob("*.y*ml")):
@@ -207,18 +229,23 @@ def read_provenance(reference_dir: Path) -> list[dict[str, str]]:
             raise HeadneckError(f"not readable YAML ({str(e).splitlines()[0]})", file=str(path)) from None
         if not isinstance(data, dict):
             continue
-        headers = []
-        if "dataset" in data:
-            headers.append(data)
-        sets = data.get("datasets")
-        if isinstance(sets, dict):
-            headers += [{"dataset": k, **v} if isinstance(v, dict) else {"dataset": k} for k, v in sets.items()]
-        elif isinstance(sets, list):
-            headers += [h for h in sets if isinstance(h, dict) and "dataset" in h]
+        headers = [data] if "dataset" in data else []
+        if isinstance(data.get("datasets"), list):
+            headers += [h for h in data["datasets"] if isinstance(h, dict) and "dataset" in h]
         for h in headers:
-            row = {k: _text(h.get(k)) for k in PROVENANCE_KEYS}
-            if not row["how_obtained"]:
-                row["how_obtained"] = _text(h.get("method") or h.get("source"))
-            row["file"] = str(path.relative_to(reference_dir))
-            rows.append(row)
+            keys = h.get("citations", h.get("citation")) or []
+            rows.append({
+                "dataset": _text(h.get("dataset")),
+                "title": _text(h.get("title")),
+                "citations": [str(k) for k in (keys if isinstance(keys, list) else [keys])],
+                "specimens": _specimens(h.get("specimens")),
+                "how_obtained": _text(h.get("how_obtained") or h.get("method")),
+                "confidence": _text(h.get("confidence")),
+                "role": _text(h.get("role")),
+                "gate": _text(h.get("gate")),
+                "overrides": _overrides(h),
+                "gate_rationale": _text(h.get("gate_rationale")),
+                "substitutes": _text(h.get("substitutes")),
+                "file": str(path.relative_to(reference_dir)),
+            })
     return rows

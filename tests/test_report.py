@@ -1,0 +1,345 @@
+"""The validation report: rendered from the synthetic fixture, opened in real headless Chromium, PDF rasterised.
+
+Chromium (Debian ``chromium``) is driven through the DevTools protocol over ``--remote-debugging-pipe``
+(stdlib only): it reports console errors, page exceptions, failed loads and image sizes. The PDF is checked
+with poppler's ``pdfinfo``/``pdftoppm``/``pdftotext`` (Debian ``poppler-utils``). Missing tools fail the test.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import json
+import os
+import re
+import select
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from headneck_cli.errors import HeadneckError
+from headneck_cli.report import render_report
+from headneck_cli.report.load import load_results
+
+FIXTURE = Path(__file__).parent / "fixtures" / "results_small"
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--hide-scrollbars", "--window-size=1100,1400"]
+
+
+def need(tool: str) -> str:
+    path = shutil.which(tool)
+    assert path, f"{tool} not found: install it (apt-get install -y chromium poppler-utils); .ci/run does"
+    return path
+
+
+def nonwhite_fraction(png: bytes) -> float:
+    from PIL import Image
+
+    im = Image.open(io.BytesIO(png)).convert("L")
+    hist = im.histogram()
+    return 1.0 - sum(hist[245:]) / (im.width * im.height)
+
+
+class Chromium:
+    """Minimal DevTools-protocol client over a pipe (fd 3: commands in, fd 4: replies out, NUL-separated JSON)."""
+
+    def __init__(self, profile: Path):
+        exe = need("chromium")
+        to_chrome_r, self._w = os.pipe()
+        self._r, from_chrome_w = os.pipe()
+        cmd = ["bash", "-c", f'exec "$0" "$@" 3<&{to_chrome_r} 4>&{from_chrome_w}', exe, *CHROMIUM_FLAGS,
+               f"--user-data-dir={profile}", "--remote-debugging-pipe", "about:blank"]
+        self.proc = subprocess.Popen(cmd, pass_fds=(to_chrome_r, from_chrome_w), stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL)
+        os.close(to_chrome_r)
+        os.close(from_chrome_w)
+        self._buf, self._id, self.events, self.session = b"", 0, [], None
+
+    def _read_message(self, deadline: float) -> dict:
+        while b"\0" not in self._buf:
+            left = deadline - time.monotonic()
+            assert left > 0, "chromium did not answer in time"
+            ready, _, _ = select.select([self._r], [], [], left)
+            if ready:
+                chunk = os.read(self._r, 1 << 16)
+                assert chunk, f"chromium closed the pipe (exit code {self.proc.poll()})"
+                self._buf += chunk
+        msg, self._buf = self._buf.split(b"\0", 1)
+        return json.loads(msg)
+
+    def send(self, method: str, params: dict | None = None, timeout: float = 30.0, session: bool = True) -> dict:
+        self._id += 1
+        msg = {"id": self._id, "method": method, "params": params or {}}
+        if session and self.session:
+            msg["sessionId"] = self.session
+        os.write(self._w, json.dumps(msg).encode() + b"\0")
+        deadline = time.monotonic() + timeout
+        while True:
+            m = self._read_message(deadline)
+            if m.get("id") == self._id:
+                assert "error" not in m, f"{method}: {m['error']}"
+                return m["result"]
+            self.events.append(m)
+
+    def wait_event(self, method: str, timeout: float = 30.0) -> dict:
+        deadline = time.monotonic() + timeout
+        for e in self.events:
+            if e.get("method") == method:
+                return e
+        while True:
+            m = self._read_message(deadline)
+            self.events.append(m)
+            if m.get("method") == method:
+                return m
+
+    def open(self, url: str) -> None:
+        target = self.send("Target.createTarget", {"url": "about:blank"}, session=False)["targetId"]
+        self.session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True},
+                                 session=False)["sessionId"]
+        for domain in ("Page", "Runtime", "Log", "Network"):
+            self.send(f"{domain}.enable")
+        self.send("Page.navigate", {"url": url})
+        self.wait_event("Page.loadEventFired")
+
+    def problems(self) -> list[str]:
+        """Console errors/warnings, uncaught exceptions, log errors and failed network loads seen so far."""
+        out = []
+        for e in self.events:
+            m, p = e.get("method"), e.get("params", {})
+            if m == "Runtime.consoleAPICalled" and p.get("type") in ("error", "warning", "assert"):
+                out.append(f"console.{p['type']}: {p.get('args')}")
+            elif m == "Runtime.exceptionThrown":
+                out.append(f"exception: {p.get('exceptionDetails')}")
+            elif m == "Log.entryAdded" and p.get("entry", {}).get("level") in ("error", "warning"):
+                out.append(f"log {p['entry']['level']}: {p['entry'].get('text')} {p['entry'].get('url', '')}")
+            elif m == "Network.loadingFailed":
+                out.append(f"load failed: {p.get('errorText')}")
+        return out
+
+    def close(self) -> None:
+        try:
+            self.send("Browser.close", session=False, timeout=10)
+        except AssertionError:
+            pass
+        try:
+            self.proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        os.close(self._w)
+        os.close(self._r)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory) -> dict:
+    out = tmp_path_factory.mktemp("report") / "latest"
+    return render_report(FIXTURE, out, reference_dir=FIXTURE / "no_reference_data")
+
+
+def test_report_files_and_self_contained(report):
+    html = report["html"].read_text(encoding="utf-8")
+    assert report["pdf"].is_file() and report["pdf"].stat().st_size > 10_000
+    assert sorted(p.name for p in report["html"].parent.iterdir()) == ["index.html", "report.pdf"]
+    assert not [p for p in report["html"].parent.parent.iterdir() if p.name.startswith(".")], "temp folder left"
+    # every src/href is embedded (data:) or an in-page anchor: nothing to fetch
+    refs = re.findall(r'(?:src|href)="([^"]*)"', html)
+    assert refs and all(r.startswith(("data:", "#")) for r in refs), [r[:40] for r in refs if not r.startswith("data:")]
+    assert "<script" not in html
+    assert html.count("<img ") == 13
+    # title block and dashboard from the fixture
+    assert "fixture-0000000000000000" in html
+    for ds in ("fixture_small_hard", "fixture_rom_soft", "fixture_spine_corridor", "fixture_calibration",
+               "fixture_coupling_ratio", "fixture_strength_table"):
+        assert ds in html
+    for title in ("Motion segments", "Whole ligamentous spine", "Coupled motion", "Isometric muscle strength",
+                  "Known deviations", "Data provenance"):
+        assert f"<h2>{title}</h2>" in html
+
+
+def test_deviations_hard_first_in_display_units(report):
+    rs = load_results(FIXTURE)
+    failing = [(n, c, p) for n, r in rs.protocols.items() for c in r.comparisons for p in c.points if p.within is False]
+    assert len(failing) == 4  # the fixture's deliberate misses
+    html = report["html"].read_text(encoding="utf-8")
+    dev = html[html.index('id="deviations"'):html.index('id="provenance"')]
+    rows = re.findall(r"<tr><td><span class=\"(hard|soft)\">", dev)
+    assert rows == ["hard", "soft", "soft", "soft"]
+    # the hard miss: spine C6-C7 at 3 N m, model rotation shown in degrees (SI value in rad in the JSON)
+    n, c, p = next(f for f in failing if f[1].gate == "hard")
+    assert c.level == "C6-C7" and c.y_unit == "rad"
+    assert f"{p.model * 180 / 3.141592653589793:.3g} deg" in dev
+    assert f"{p.model:.3g} rad" not in html
+
+
+def test_sections_only_for_results_present(tmp_path):
+    res = tmp_path / "results"
+    res.mkdir()
+    shutil.copy(FIXTURE / "segments.json", res / "segments.json")  # no run.json: protocol files read directly
+    out = render_report(res, tmp_path / "out", pdf=False, reference_dir=tmp_path / "none")
+    html = out["html"].read_text(encoding="utf-8")
+    assert "<h2>Motion segments</h2>" in html
+    assert "Whole ligamentous spine" not in html and "Isometric muscle strength" not in html
+    assert "no <code>run.json</code> manifest" in html
+    assert out["pdf"] is None and not (tmp_path / "out" / "report.pdf").exists()
+
+
+def test_provenance_table_reads_corridor_headers(tmp_path):
+    refs = tmp_path / "reference_data"
+    refs.mkdir()
+    (refs / "a.yaml").write_text(
+        "dataset: fixture_spine_corridor\ncitation: fixture_key\nspecimens: 'n = 0 (fixture)'\n"
+        "how_obtained: synthetic for a test\nconfidence: low\nrole: validation\ngate: hard\npoints: []\n")
+    (refs / "sources.yaml").write_text("fixture_key: {citation: x}\n")  # no dataset header: skipped
+    cites = tmp_path / "citations.yaml"
+    cites.write_text("fixture_key: {reference: 'A. Fixture (2000) Not a real paper'}\n")
+    out = render_report(FIXTURE, tmp_path / "out", pdf=False, reference_dir=refs, citations_file=cites)
+    html = out["html"].read_text(encoding="utf-8")
+    prov = html[html.index('id="provenance"'):]
+    assert "n = 0 (fixture)" in prov and "synthetic for a test" in prov and "A. Fixture (2000)" in prov
+    assert "<code>a.yaml</code>" in prov and "sources.yaml" not in prov
+    # datasets compared but with no header are named, not hidden
+    assert "without a corridor file header here" in prov and "fixture_small_hard" in prov
+
+
+def test_html_in_headless_chromium(report, tmp_path):
+    browser = Chromium(tmp_path / "profile")
+    try:
+        browser.open(report["html"].resolve().as_uri())
+        images = browser.send("Runtime.evaluate", {
+            "expression": "JSON.stringify(Array.from(document.images).map(i => [i.complete, i.naturalWidth, "
+                          "i.naturalHeight, i.alt]))", "returnByValue": True})["result"]["value"]
+        images = json.loads(images)
+        assert len(images) == 13
+        bad = [alt for complete, w, h, alt in images if not (complete and w > 100 and h > 100)]
+        assert not bad, f"images not loaded: {bad}"
+        title = browser.send("Runtime.evaluate", {"expression": "document.title", "returnByValue": True})
+        assert title["result"]["value"].startswith("headneck validation report")
+        shot = base64.b64decode(browser.send("Page.captureScreenshot", {"format": "png"})["data"])
+        assert nonwhite_fraction(shot) > 0.03, "screenshot is (almost) blank"
+        time.sleep(0.3)  # let late console messages arrive
+        browser.send("Runtime.evaluate", {"expression": "1"})
+        assert browser.problems() == []
+    finally:
+        browser.close()
+
+
+def test_chromium_driver_sees_console_errors(tmp_path):
+    """The console check can fail: a page with a script error and a missing image is reported."""
+    page = tmp_path / "bad.html"
+    page.write_text('<!doctype html><link rel="icon" href="data:,"><p>x</p><img src="missing.png">'
+                    "<script>console.error('deliberate'); undefined_function();</script>")
+    browser = Chromium(tmp_path / "profile")
+    try:
+        browser.open(page.as_uri())
+        browser.send("Runtime.evaluate", {"expression": "1"})
+        problems = " | ".join(browser.problems())
+    finally:
+        browser.close()
+    assert "deliberate" in problems and "undefined_function" in problems and "missing.png" in problems
+
+
+def test_pdf_pages(report, tmp_path):
+    info = subprocess.run([need("pdfinfo"), str(report["pdf"])], capture_output=True, text=True, check=True).stdout
+    pages = int(re.search(r"^Pages:\s+(\d+)", info, re.M).group(1))
+    # title+dashboard, four protocol sections, deviations, provenance: each section starts a page
+    assert pages == report["pdf_pages"] and pages >= 7
+    subprocess.run([need("pdftoppm"), "-r", "40", "-png", str(report["pdf"]), str(tmp_path / "page")], check=True)
+    pngs = sorted(tmp_path.glob("page-*.png"))
+    assert len(pngs) == pages
+    for png in pngs:
+        assert nonwhite_fraction(png.read_bytes()) > 0.005, f"{png.name} is blank"
+    text = subprocess.run([need("pdftotext"), "-layout", str(report["pdf"]), "-"], capture_output=True, text=True,
+                          check=True).stdout.split("\f")
+    markers = ("Score method", "seed §7.1, Figs 14-20", "seed §7.2, Fig. 21", "seed §7.3, Fig. 22",
+               "seed §7.5, Fig. 23", "Every compared point outside its corridor",
+               "Where each reference dataset came from")  # dashboard, the four sections, deviations, provenance
+    starts = [next(i for i, pg in enumerate(text) if m in pg) for m in markers]
+    assert starts[0] == 0 and starts == sorted(starts) and len(set(starts)) == len(markers), starts
+    assert f"page {pages} of {pages}" in text[pages - 1]
+
+
+def test_corrupt_results_leave_no_report(tmp_path):
+    res = tmp_path / "results"
+    shutil.copytree(FIXTURE, res)
+    out = tmp_path / "out"
+    (res / "spine.json").write_text('{"protocol": "spine", ')
+    with pytest.raises(HeadneckError) as e:
+        render_report(res, out)
+    assert e.value.file == str(res / "spine.json") and "not valid JSON" in e.value.reason
+    assert not out.exists() and [p.name for p in tmp_path.iterdir()] == ["results"]
+
+
+def test_failure_while_drawing_keeps_previous_report(tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    first = render_report(FIXTURE, out, pdf=False, reference_dir=tmp_path / "none")
+    before = first["html"].read_bytes()
+
+    def boom(*a, **k):
+        raise RuntimeError("figure failed")
+
+    import headneck_cli.report.figures as figures
+
+    monkeypatch.setattr(figures, "coupling_figures", boom)
+    with pytest.raises(RuntimeError):
+        render_report(FIXTURE, out, pdf=False, reference_dir=tmp_path / "none")
+    assert first["html"].read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_pdf_errors_are_fatal(tmp_path):
+    from headneck_cli.report import _write_pdf
+
+    with pytest.raises(HeadneckError) as e:
+        _write_pdf('<p>x</p><img src="data:image/png;base64,iVBORw0KGgo">', tmp_path / "report.pdf")
+    assert "PDF rendering failed" in e.value.reason
+
+
+@pytest.mark.parametrize("content, field", [
+    ("[1, 2]", None),  # not an object
+    ('{"protocol": "spine"}', "spec_hash"),  # foreign: fields missing
+    ('{"hello": "world"}', "protocol"),
+])
+def test_foreign_results_named(tmp_path, content, field):
+    res = tmp_path / "results"
+    shutil.copytree(FIXTURE, res)
+    (res / "coupling.json").write_text(content)
+    with pytest.raises(HeadneckError) as e:
+        render_report(res, tmp_path / "out", pdf=False)
+    assert e.value.file == str(res / "coupling.json")
+    assert e.value.field == field
+    assert not (tmp_path / "out").exists()
+
+
+def test_mixed_spec_hash_and_wrong_protocol_refused(tmp_path):
+    res = tmp_path / "results"
+    shutil.copytree(FIXTURE, res)
+    data = json.loads((res / "spine.json").read_text())
+    data["spec_hash"] = "another-model"
+    (res / "spine.json").write_text(json.dumps(data))
+    with pytest.raises(HeadneckError) as e:
+        load_results(res)
+    assert e.value.file == str(res / "spine.json") and e.value.field == "spec_hash"
+    data["spec_hash"], data["protocol"] = "fixture-0000000000000000", "segments"
+    (res / "spine.json").write_text(json.dumps(data))
+    with pytest.raises(HeadneckError) as e:
+        load_results(res)
+    assert e.value.field == "protocol" and "expected 'spine'" in e.value.reason
+
+
+def test_missing_results_folder_and_listed_file(tmp_path):
+    with pytest.raises(HeadneckError) as e:
+        load_results(tmp_path / "nope")
+    assert "not found" in e.value.reason
+    with pytest.raises(HeadneckError) as e:
+        load_results(tmp_path)
+    assert "no results here" in e.value.reason
+    res = tmp_path / "results"
+    shutil.copytree(FIXTURE, res)
+    (res / "strength.json").unlink()
+    with pytest.raises(HeadneckError) as e:
+        load_results(res)
+    assert e.value.file == str(res / "strength.json") and e.value.reason == "file not found"
