@@ -1,0 +1,105 @@
+"""Shared pieces of the quasi-static protocols: set-ups carved from one spec, load paths, relative motions."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from headneck_cli.build import Compiled, build
+from headneck_cli.elements.disc import cardan_yxz
+from headneck_cli.results import Case, CaseSolver, Step
+from headneck_cli.solve.static import Load, StaticSolver
+from headneck_cli.specs.loader import ModelSpec
+
+AXIS = {"AS": ("force", 0), "LS": ("force", 1), "TNS": ("force", 2), "LB": ("moment", 0), "FLX": ("moment", 1), "AR": ("moment", 2)}
+ORDER = ["T1", "C7", "C6", "C5", "C4", "C3", "C2", "C1", "C0"]
+
+
+@dataclass
+class Setup:
+    """A test set-up: which bodies, which one is fixed, where the load acts, gravity, and the levels reported."""
+
+    name: str
+    description: str
+    bodies: list[str]
+    fixed: str
+    loaded: str
+    gravity: tuple[float, float, float]
+    levels: list[tuple[str, str]]  # (upper, lower) pairs reported
+    load_sign: float = 1.0  # -1 when the load acts on the lower end (skull-fixed spine)
+
+    def compile(self, spec: ModelSpec) -> Compiled:
+        return build(spec, bodies=self.bodies, fixed=self.fixed, gravity=self.gravity)
+
+
+def level_name(upper: str, lower: str) -> str:
+    return f"{upper}-{lower}"
+
+
+def relative_motion(solver: StaticSolver, qpos: np.ndarray, qref: np.ndarray, pairs: list[tuple[str, str]]) -> dict[str, dict[str, float]]:
+    """Upper body's geometric-centre displacement and rotation relative to the lower, in the lower's frame,
+    from the reference posture `qref` to `qpos` (seed Fig. 14 components; SI)."""
+
+    def poses(q):
+        solver.set_posture(q)
+        return solver.d.xpos.copy(), solver.d.xmat.reshape(-1, 3, 3).copy()
+
+    p1, r1 = poses(qpos)
+    p0, r0 = poses(qref)
+    out = {}
+    ids = solver.c.body_id
+    for up, lo in pairs:
+        u, l = ids[up], ids[lo]
+        t = r1[l].T @ (p1[u] - p1[l]) - r0[l].T @ (p0[u] - p0[l])
+        rel1, rel0 = r1[l].T @ r1[u], r0[l].T @ r0[u]
+        ang = cardan_yxz((rel1 @ rel0.T)[None])[0]
+        out[level_name(up, lo)] = {"AS": float(t[0]), "LS": float(t[1]), "TNS": float(t[2]),
+                                   "FLX": float(ang[0]), "LB": float(ang[1]), "AR": float(ang[2])}
+    return out
+
+
+def make_load(setup: Setup, c: Compiled, axis: str, magnitude: float) -> Load:
+    kind, i = AXIS[axis]
+    vec = np.zeros(3)
+    vec[i] = magnitude * setup.load_sign
+    r = c.rot0[setup.fixed]  # directions in the fixed body's frame
+    vec = r @ vec
+    zero = np.zeros(3)
+    return Load(setup.loaded, vec if kind == "force" else zero, vec if kind == "moment" else zero, zero)
+
+
+class SetupRunner:
+    """Compiles a set-up once, finds the zero-load (gravity) reference equilibrium, then runs load paths."""
+
+    def __init__(self, spec: ModelSpec, setup: Setup):
+        self.setup = setup
+        self.c = setup.compile(spec)
+        self.solver = StaticSolver(self.c)
+        q0 = self.c.model.qpos0.copy()
+        path = self.solver.solve_path(Load(setup.loaded, np.zeros(3), np.zeros(3), np.zeros(3)), np.array([1.0]), q0)
+        self.qref, self.ref_info = path[-1][1], path[-1][2]
+
+    def run(self, case_id: str, axis: str, loads: list[float]) -> tuple[Case, CaseSolver]:
+        """Equilibria at the given signed load magnitudes (SI), in order, warm-started."""
+        kind = AXIS[axis][0]
+        unit = 1.0
+        full = make_load(self.setup, self.c, axis, unit)
+        path = self.solver.solve_path(full, np.array(loads, dtype=float), self.qref)
+        steps = [Step(load=f, displacements=relative_motion(self.solver, q, self.qref, self.setup.levels), solver=info)
+                 for f, q, info in path]
+        s = self.setup
+        case = Case(id=case_id, setup=f"{s.name}: {s.description}", bodies=s.bodies, fixed_body=s.fixed,
+                    load_kind=kind, load_axis=axis, load_point=f"{s.loaded} geometric centre (body origin)",
+                    gravity=list(s.gravity), steps=steps)
+        worst = max(steps, key=lambda st: st.solver.residual)
+        solver = CaseSolver(case=case_id, converged=all(st.solver.converged for st in steps),
+                            residual=worst.solver.residual, iterations=sum(st.solver.iterations for st in steps))
+        return case, solver
+
+
+def curve(case: Case, level: str, comp: str) -> tuple[list[float], list[float]]:
+    """(load, displacement) along a case including the zero-load start."""
+    xs = [0.0] + [st.load for st in case.steps]
+    ys = [0.0] + [st.displacements[level][comp] for st in case.steps]
+    return xs, ys

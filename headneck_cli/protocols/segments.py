@@ -1,0 +1,92 @@
+"""Protocol `segments` (seed 7.1.1, 7.1.2; results 8.1, 8.2): motion segments carved from the same spec.
+
+Seed set-ups: C3-C4 and C5-C6 (lower vertebra fixed, upper free) and C0-C1-C2 (C2 fixed, load at the occiput
+centre = C0 origin), gravity -9.81 z, displacements of the upper vertebra's geometric centre in the lower's frame,
+relative to the gravity-loaded zero-load equilibrium. One incremental path per axis and sign up to 20 N m / 500 N
+passes through the small loads (1.8 N m / 20 N lower, 1.5 N m / 20 N upper), which are read off the same path.
+Like-for-like: Nightingale et al. 2007 segments (C4-C5, C6-C7, O-C2) in flexion and extension to 3.5 N m, gravity
+off (isolated specimens without the head's mass).
+"""
+
+from __future__ import annotations
+
+from headneck_cli.protocols.common import Setup, SetupRunner, curve
+
+G = (0.0, 0.0, -9.81)
+SEED_SETUPS = [
+    Setup("C3-C4", "C4 fixed, C3 free, gravity -z (seed 7.1.1)", ["C4", "C3"], "C4", "C3", G, [("C3", "C4")]),
+    Setup("C5-C6", "C6 fixed, C5 free, gravity -z (seed 7.1.1)", ["C6", "C5"], "C6", "C5", G, [("C5", "C6")]),
+    Setup("C0-C1-C2", "C2 fixed, C1 and C0 free, load at the occiput centre (C0 origin), gravity -z (seed 7.1.1)",
+          ["C2", "C1", "C0"], "C2", "C0", G, [("C0", "C1"), ("C1", "C2"), ("C0", "C2")]),
+]
+NIGHTINGALE_SETUPS = [
+    Setup("Nightingale C4-C5", "C5 fixed, pure moment on C4, gravity off (Nightingale 2007 segment test)", ["C5", "C4"], "C5", "C4", (0, 0, 0), [("C4", "C5")]),
+    Setup("Nightingale C6-C7", "C7 fixed, pure moment on C6, gravity off (Nightingale 2007 segment test)", ["C7", "C6"], "C7", "C6", (0, 0, 0), [("C6", "C7")]),
+    Setup("Nightingale O-C2", "C2 fixed, pure moment on C0, gravity off (Nightingale 2007 segment test)", ["C2", "C1", "C0"], "C2", "C0", (0, 0, 0),
+          [("C0", "C1"), ("C1", "C2"), ("C0", "C2")]),
+]
+MOMENTS = [0.1, 0.25, 0.5, 1.0, 1.5, 1.8, 2.5, 3.5, 5.0, 7.5, 10.0, 15.0, 20.0]  # N m
+FORCES = [5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 300.0, 400.0, 500.0]  # N
+NIGHTINGALE_MOMENTS = [0.25, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5]
+AXES = ["AS", "LS", "TNS", "LB", "FLX", "AR"]
+
+
+def run(spec, corridors, progress=lambda msg: None):
+    from headneck_cli.scoring import compare_curve, compare_values
+
+    cases, solver = [], []
+    for setup in SEED_SETUPS:
+        runner = SetupRunner(spec, setup)
+        for axis in AXES:
+            loads = MOMENTS if axis in ("LB", "FLX", "AR") else FORCES
+            for sign, tag in ((1.0, "+"), (-1.0, "-")):
+                cid = f"{setup.name} {tag}{axis}"
+                progress(cid)
+                case, cs = runner.run(cid, axis, [sign * v for v in loads])
+                cases.append(case)
+                solver.append(cs)
+    for setup in NIGHTINGALE_SETUPS:
+        runner = SetupRunner(spec, setup)
+        for sign, tag in ((1.0, "flexion"), (-1.0, "extension")):
+            cid = f"{setup.name} {tag}"
+            progress(cid)
+            case, cs = runner.run(cid, "FLX", [sign * v for v in NIGHTINGALE_MOMENTS])
+            cases.append(case)
+            solver.append(cs)
+    by_id = {c.id: c for c in cases}
+
+    comparisons = []
+    ng = corridors.get("nightingale2007_flexion_extension")
+    if ng is not None:
+        for s in ng.series:
+            name = "O-C2" if s.level == "C0-C2" else s.level
+            cid = f"Nightingale {name} {s.mode}"
+            x, y = curve(by_id[cid], s.level, "FLX")
+            comparisons.append(compare_curve(x, y, s, case=cid, level=s.level))
+
+    def fe_rom(seg: str, level: str, load: float) -> float:
+        out = 0.0
+        for tag in ("+", "-"):
+            case = by_id[f"{seg} {tag}FLX"]
+            st = next(st for st in case.steps if abs(abs(st.load) - load) < 1e-9)
+            out += abs(st.displacements[level]["FLX"])
+        return out
+
+    lit = corridors.get("literature_quoted_by_seed")
+    if lit is not None:
+        for sid, seg in (("C3-C4_FE_rom_wp", "C3-C4"), ("C5-C6_FE_rom_wp", "C5-C6")):
+            comparisons.append(compare_values([fe_rom(seg, seg, 20.0)], lit.get(sid), case=f"{seg} +-FLX", level=seg))
+    seed = corridors.get("seed_model_results")
+    if seed is not None:
+        for sid, seg in (("C3-C4_FE_rom_20Nm", "C3-C4"), ("C5-C6_FE_rom_20Nm", "C5-C6")):
+            comparisons.append(compare_values([fe_rom(seg, seg, 20.0)], seed.get(sid), case=f"{seg} +-FLX", level=seg))
+    notes = [
+        "Seed set-ups with gravity on: displacements are relative to the gravity-loaded equilibrium at zero applied load.",
+        "Moroney et al. 1988 (seed Figs 14-15) and Panjabi/Oda upper-cervical data (Fig. 16) are not available: the small-load "
+        "main and coupled displacements are reported without an experimental corridor.",
+        "White & Panjabi's ROM table is not available beyond the two flexion+extension values the seed quotes (C3-C4 15 deg, "
+        "C5-C6 20 deg); lateral bending and axial rotation ranges are reported without a corridor.",
+        "Nightingale 2007 C4-C5 and C6-C7 calibrated the disc flexion/extension curves (intact curve / 2): their comparison is a "
+        "calibration check, not validation. O-C2 is independent validation.",
+    ]
+    return cases, solver, comparisons, notes

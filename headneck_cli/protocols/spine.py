@@ -1,0 +1,69 @@
+"""Protocol `spine` (seed 7.2, result 8.3): the whole ligamentous spine in flexion and extension.
+
+Seed set-up: skull (C0) fixed, gravity inverted (+9.81 z, specimens tested upside down), pure moment on T1's
+geometric centre in 0.1 N m steps to +-1.5 N m, then on to +-10 N m; sagittal rotation of every level at every
+step. Flexion of the neck with the skull fixed is a -y moment on T1. Camacho et al. 1997 (the seed's comparison)
+is not available.
+Like-for-like: Panjabi et al. 2001 C0-C7 specimens, C7 fixed, pure moments on the occiput (C0) to +-1 N m in
+flexion-extension, lateral bending and axial rotation, gravity off (occiput without the head's mass). Panjabi points digitised up to 1.044 N m are compared by extending the model curve linearly by at most 0.05 N m.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from headneck_cli.protocols.common import Setup, SetupRunner, curve
+
+ALL = ["T1", "C7", "C6", "C5", "C4", "C3", "C2", "C1", "C0"]
+LEVELS = [(ALL[i + 1], ALL[i]) for i in range(8)] + [("C0", "C2")]
+SEED_SETUP = Setup("Spine C0-T1", "C0 fixed, T1 free, gravity inverted +z, pure moment on T1 (seed 7.2)", ALL, "C0", "T1",
+                   (0.0, 0.0, 9.81), LEVELS, load_sign=-1.0)
+PANJABI_SETUP = Setup("Panjabi C0-C7", "C7 fixed, pure moment on C0, gravity off (Panjabi 2001 specimen test)", ALL[1:], "C7", "C0",
+                      (0.0, 0.0, 0.0), [(ALL[i + 1], ALL[i]) for i in range(1, 8)])
+SEED_MOMENTS = [round(v, 2) for v in np.arange(0.1, 1.51, 0.1)] + [2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0]
+PANJABI_MOMENTS = [0.1, 0.2, 0.33, 0.5, 0.67, 0.85, 1.0]
+
+
+def run(spec, corridors, progress=lambda msg: None):
+    from headneck_cli.scoring import compare_curve, compare_values
+
+    cases, solver = [], []
+    runner = SetupRunner(spec, SEED_SETUP)
+    for sign, tag in ((1.0, "flexion"), (-1.0, "extension")):
+        cid = f"Spine C0-T1 {tag}"
+        progress(cid)
+        case, cs = runner.run(cid, "FLX", [sign * v for v in SEED_MOMENTS])
+        cases.append(case)
+        solver.append(cs)
+    runner = SetupRunner(spec, PANJABI_SETUP)
+    for axis in ("FLX", "LB", "AR"):
+        for sign, tag in ((1.0, "+"), (-1.0, "-")):
+            cid = f"Panjabi C0-C7 {tag}{axis}"
+            progress(cid)
+            case, cs = runner.run(cid, axis, [sign * v for v in PANJABI_MOMENTS])
+            cases.append(case)
+            solver.append(cs)
+    by_id = {c.id: c for c in cases}
+
+    def both(axis: str, level: str):
+        xp, yp = curve(by_id[f"Panjabi C0-C7 +{axis}"], level, axis)
+        xn, yn = curve(by_id[f"Panjabi C0-C7 -{axis}"], level, axis)
+        return xn[::-1][:-1] + xp, yn[::-1][:-1] + yp
+
+    comparisons = []
+    pj = corridors.get("panjabi2001_main_motion")
+    if pj is not None:
+        for s in pj.series:
+            if s.axis is None or s.level not in {f"{u}-{lo}" for u, lo in PANJABI_SETUP.levels}:
+                continue
+            x, y = both(s.axis, s.level)
+            if s.kind == "mean_sd":  # range of motion at +-1 N m
+                comparisons.append(compare_values([abs(y[-1]) + abs(y[0])], s, case=f"Panjabi C0-C7 +-{s.axis}", level=s.level))
+            else:
+                comparisons.append(compare_curve(x, y, s, case=f"Panjabi C0-C7 +-{s.axis}", level=s.level, max_extrapolation=0.05))
+    notes = [
+        "Seed set-up: skull fixed, gravity inverted, moment on T1; rotations relative to the zero-moment equilibrium.",
+        "Camacho et al. 1997 curves and Moroney 1988 points (seed Fig. 21) are not available; the seed set-up is reported "
+        "without an experimental corridor. Panjabi 2001 is compared in its own set-up (C0-C7, C7 fixed, moment on C0).",
+    ]
+    return cases, solver, comparisons, notes
