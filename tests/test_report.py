@@ -178,11 +178,12 @@ def test_deviations_hard_first_in_display_units(report):
 def test_sections_only_for_results_present(tmp_path):
     res = tmp_path / "results"
     res.mkdir()
-    shutil.copy(FIXTURE / "segments.json", res / "segments.json")  # no run.json: protocol files read directly
+    shutil.copy(FIXTURE / "coupling.json", res / "coupling.json")  # no run.json: protocol files read directly
     out = render_report(res, tmp_path / "out", pdf=False, reference_dir=tmp_path / "none")
     html = out["html"].read_text(encoding="utf-8")
-    assert "<h2>Motion segments</h2>" in html
-    assert "Whole ligamentous spine" not in html and "Isometric muscle strength" not in html
+    assert "<h2>Coupled motion</h2>" in html
+    for absent in ("Motion segments", "Whole ligamentous spine", "Isometric muscle strength"):
+        assert absent not in html
     assert "no <code>run.json</code> manifest" in html
     assert out["pdf"] is None and not (tmp_path / "out" / "report.pdf").exists()
 
@@ -196,13 +197,17 @@ def test_provenance_table_reads_corridor_headers(tmp_path):
     (refs / "sources.yaml").write_text("fixture_key: {citation: x}\n")  # no dataset header: skipped
     cites = tmp_path / "citations.yaml"
     cites.write_text("fixture_key: {reference: 'A. Fixture (2000) Not a real paper'}\n")
-    out = render_report(FIXTURE, tmp_path / "out", pdf=False, reference_dir=refs, citations_file=cites)
+    res = tmp_path / "results"
+    res.mkdir()
+    for name in ("spine.json", "coupling.json"):
+        shutil.copy(FIXTURE / name, res / name)
+    out = render_report(res, tmp_path / "out", pdf=False, reference_dir=refs, citations_file=cites)
     html = out["html"].read_text(encoding="utf-8")
     prov = html[html.index('id="provenance"'):]
     assert "n = 0 (fixture)" in prov and "synthetic for a test" in prov and "A. Fixture (2000)" in prov
     assert "<code>a.yaml</code>" in prov and "sources.yaml" not in prov
     # datasets compared but with no header are named, not hidden
-    assert "without a corridor file header here" in prov and "fixture_small_hard" in prov
+    assert "without a corridor file header here" in prov and "fixture_coupling_ratio" in prov
 
 
 def test_html_in_headless_chromium(report, tmp_path):
@@ -274,8 +279,11 @@ def test_corrupt_results_leave_no_report(tmp_path):
 
 
 def test_failure_while_drawing_keeps_previous_report(tmp_path, monkeypatch):
+    res = tmp_path / "results"
+    res.mkdir()
+    shutil.copy(FIXTURE / "coupling.json", res / "coupling.json")
     out = tmp_path / "out"
-    first = render_report(FIXTURE, out, pdf=False, reference_dir=tmp_path / "none")
+    first = render_report(res, out, pdf=False, reference_dir=tmp_path / "none")
     before = first["html"].read_bytes()
 
     def boom(*a, **k):
@@ -285,9 +293,10 @@ def test_failure_while_drawing_keeps_previous_report(tmp_path, monkeypatch):
 
     monkeypatch.setattr(figures, "coupling_figures", boom)
     with pytest.raises(RuntimeError):
-        render_report(FIXTURE, out, pdf=False, reference_dir=tmp_path / "none")
+        render_report(res, out, pdf=False, reference_dir=tmp_path / "none")
     assert first["html"].read_bytes() == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "results"]
+    assert sorted(p.name for p in out.iterdir()) == ["index.html"]
 
 
 def test_pdf_errors_are_fatal(tmp_path):

@@ -61,7 +61,7 @@ def _figure(nplots: int, ncols: int = 3, row_height: float = 2.2):
 
     ncols = max(1, min(ncols, nplots))
     nrows = math.ceil(nplots / ncols)
-    fig = Figure(figsize=(WIDTH, 0.6 + row_height * nrows), dpi=DPI)
+    fig = Figure(figsize=(WIDTH, 0.6 + row_height * nrows), dpi=DPI, layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     for ax in axes[nplots:]:
         ax.set_visible(False)
@@ -74,10 +74,7 @@ def _uri(fig) -> str:
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 
-def _out(fig, title: str, caption: str, legend_rows: int = 0) -> dict:
-    """Lay out (leaving room for a figure legend on top) and encode."""
-    top = 1.0 - (0.12 + 0.17 * legend_rows) / fig.get_figheight() if legend_rows else 1.0
-    fig.tight_layout(rect=(0, 0, 1, top))
+def _out(fig, title: str, caption: str) -> dict:
     return {"title": title, "caption": caption, "uri": _uri(fig)}
 
 
@@ -182,13 +179,13 @@ def small_load_figures(res: ProtocolResult) -> list[dict]:
 
             handles.append(Line2D([], [], color=_REF, marker="_", ms=8, lw=1))
             labels.append("reference (mean ± SD or range)")
-        fig.legend(handles, labels, loc="upper center", ncol=min(6, len(labels)), fontsize=7, frameon=False)
+        fig.legend(handles, labels, loc="outside upper center", ncol=min(6, len(labels)), fontsize=7, frameon=False)
         what = "rotational" if kind == "moment" else "translational"
         figs.append(_out(fig, f"Main and coupled displacements, {what} loads of {mag:g} {_load_unit(kind)}",
                          "Each panel is one load direction; the six displacement components of the upper vertebra "
                          "(translations left axis, mm; rotations right axis, deg) at the largest load. The main "
                          "component has a filled marker (a square for x). Reference data in black where a dataset gives them "
-                         "(seed Figs 14-16).", legend_rows=math.ceil(len(labels) / 6)))
+                         "(seed Figs 14-16)."))
     return figs
 
 
@@ -228,12 +225,12 @@ def load_curve_figures(res: ProtocolResult) -> list[dict]:
             ax.set_title(f"{axis}: {MOTION_NAMES.get((axis, 1), axis)} (+) / {MOTION_NAMES.get((axis, -1), '')} (-)",
                          fontsize=8)
             ax.tick_params(labelsize=7)
-        fig.legend(list(handles.values()), list(handles), loc="upper center", ncol=min(6, len(handles)), fontsize=7,
+        fig.legend(list(handles.values()), list(handles), loc="outside upper center", ncol=min(6, len(handles)), fontsize=7,
                    frameon=False)
         what = "rotational" if kind == "moment" else "translational"
         figs.append(_out(fig, f"Load-displacement curves, large {what} loads",
                          "Applied load against the main displacement of each level. Dotted vertical lines: the "
-                         "range of motion of that level where a dataset gives one (seed Figs 17-20).", legend_rows=math.ceil(len(handles) / 6)))
+                         "range of motion of that level where a dataset gives one (seed Figs 17-20)."))
     return figs
 
 
@@ -296,12 +293,11 @@ def spine_figures(res: ProtocolResult) -> list[dict]:
             labels.append(f"{d} (mean dashed, corridor shaded)")
         handles.append(Line2D([], [], color=_OUT, marker="x", ls="none"))
         labels.append("model point outside")
-        fig.legend(handles, labels, loc="upper center", ncol=min(3, len(labels)), fontsize=7, frameon=False)
+        fig.legend(handles, labels, loc="outside upper center", ncol=min(2, len(labels)), fontsize=7, frameon=False)
         figs.append(_out(fig, f"Whole spine, per-level {axis} rotation under a pure moment",
                          f"Rotation of each level ({unit}) against the moment applied at T1, positive = "
                          f"{MOTION_NAMES.get((axis, 1), axis)}; reference corridors and means of each dataset at "
-                         "that level, model points outside a corridor marked x (seed Fig. 21).",
-                         legend_rows=math.ceil(len(labels) / 3)))
+                         "that level, model points outside a corridor marked x (seed Fig. 21)."))
     return figs
 
 
