@@ -87,8 +87,13 @@ def _included(names: list[str], bodies: set[str]) -> bool:
 
 def build(spec: ModelSpec, *, bodies: list[str] | None = None, fixed: str | None = None,
           gravity: tuple[float, float, float] = (0.0, 0.0, -9.81), contact_mode: str = "static",
-          timestep: float = 1e-4, include_muscles: bool = True) -> Compiled:
-    """Compile `spec` (or the sub-model of `bodies`) with `fixed` attached to the world."""
+          timestep: float = 5e-5, include_muscles: bool = True) -> Compiled:
+    """Compile `spec` (or the sub-model of `bodies`) with `fixed` attached to the world.
+
+    Default time step 0.05 ms: the disc and ligament damping is applied explicitly (our force function), and the
+    largest eigenvalue of M^-1 C of the shipped model is 2.7e4 1/s, so explicit damping needs dt < 74 us
+    (measured; DESIGN.md's 0.1 ms assumed native damping).
+    """
     import mujoco
 
     names = [b.name for b in spec.bodies]

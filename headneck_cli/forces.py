@@ -12,6 +12,12 @@ from headneck_cli.build import Compiled
 from headneck_cli.elements.disc import cardan_axes, cardan_yxz
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (n,3) arrays (np.cross is slow for small arrays)."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
 class PassiveForces:
     """Callable: ``qfrc = forces(data, dynamic=False, muscle_force=None)``."""
 
@@ -59,20 +65,28 @@ class PassiveForces:
 
     def _point_velocity(self, data, bodies: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         w = data.cvel[bodies, :3]
-        v = data.cvel[bodies, 3:] + np.cross(w, points - data.subtree_com[self.root[bodies]])
+        v = data.cvel[bodies, 3:] + cross(w, points - data.subtree_com[self.root[bodies]])
         return w, v
 
     # ------------------------------------------------------------------------------------------------ forces
     def apply_wrench(self, qfrc: np.ndarray, data, bodies: np.ndarray, force: np.ndarray, torque: np.ndarray,
                      point: np.ndarray) -> None:
-        """Add world-frame forces at world points and torques on `bodies` (free joints only) to qfrc."""
-        xm = data.xmat.reshape(-1, 3, 3)
-        for k, b in enumerate(bodies):
-            a = self.dof_adr[b]
-            if a < 0:
-                continue
-            qfrc[a:a + 3] += force[k]
-            qfrc[a + 3:a + 6] += xm[b].T @ (torque[k] + np.cross(point[k] - data.xpos[b], force[k]))
+        """Add world-frame forces at world points and torques on `bodies` (free joints only) to qfrc.
+
+        Free joint: translational dofs = velocity of the body origin (world), rotational = angular velocity in the
+        body frame, so Q_lin = F and Q_rot = R^T (M + (p - x_body) x F).
+        """
+        adr = self.dof_adr[bodies]
+        sel = adr >= 0
+        if not sel.any():
+            return
+        b, a = bodies[sel], adr[sel]
+        f, arm = force[sel], point[sel] - data.xpos[b]
+        tot = torque[sel] + cross(arm, f)
+        loc = np.einsum("kji,kj->ki", data.xmat[b].reshape(-1, 3, 3), tot)
+        idx = a[:, None] + np.arange(3)
+        np.add.at(qfrc, idx, f)
+        np.add.at(qfrc, idx + 3, loc)
 
     def disc_forces(self, data, dynamic: bool = False, with_rates: bool = False) -> np.ndarray:
         c = self.c

@@ -96,7 +96,7 @@ class DiscLaw:
         theta columns are (y, x', z'') = (FLX, LB, AR). Spring part scaled by the dynamic-stiffness factor
         (seed section 4: dynamic = 2 x static) only when ``dynamic``.
         """
-        k = self.dynamic_factor if dynamic else 1.0
+        k = self.dynamic_factor[:, None] if dynamic else 1.0
         fx = -np.where(t[:, 0] >= 0, self.k_ant, self.k_post) * t[:, 0]
         fy = -self.k_lat * t[:, 1]
         fz = -np.where(t[:, 2] >= 0, self.k_ten, self.k_comp) * t[:, 2]

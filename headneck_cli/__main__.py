@@ -1,0 +1,3 @@
+from headneck_cli.cli import app
+
+app(prog_name="headneck")

@@ -1,0 +1,36 @@
+"""Dynamic stepping loop (DESIGN.md section 4): mj_step1 -> soft-tissue forces from the current kinematics ->
+qfrc_applied -> mj_step2, so the forces are never one step stale. implicitfast, dt from the model (0.1 ms)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from headneck_cli.build import Compiled
+from headneck_cli.errors import HeadneckError
+from headneck_cli.forces import PassiveForces
+
+
+class Simulation:
+    def __init__(self, c: Compiled, dynamic_stiffness: bool = True):
+        import mujoco
+
+        self.mj = mujoco
+        self.c = c
+        self.data = mujoco.MjData(c.model)
+        self.forces = PassiveForces(c)
+        self.dynamic = dynamic_stiffness
+        self.external = np.zeros(c.model.nv)
+
+    def step(self, n: int = 1, muscle_force: np.ndarray | None = None) -> None:
+        m, d, mj = self.c.model, self.data, self.mj
+        for _ in range(n):
+            mj.mj_step1(m, d)
+            q = self.forces(d, dynamic=self.dynamic, with_rates=True, muscle_force=muscle_force)
+            if not np.all(np.isfinite(q)):
+                raise HeadneckError(f"non-finite soft-tissue force at t = {d.time:.4f} s", field="state")
+            d.qfrc_applied[:] = q + self.external
+            mj.mj_step2(m, d)
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo warnings raised so far (name -> count), e.g. bad qacc, contact buffer full."""
+        return {self.mj.mjtWarning(i).name: int(w.number) for i, w in enumerate(self.data.warning) if w.number}

@@ -1,0 +1,90 @@
+"""Force laws of the element families (seed sections 4 and 5)."""
+
+import numpy as np
+import pytest
+
+from headneck_cli.elements.disc import DiscLaw, cardan_yxz, interp_linear_extrap
+from headneck_cli.elements.ligament import LigamentLaw
+from headneck_cli.specs.loader import load_spec
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return load_spec()
+
+
+def _law(spec, names):
+    ligs = [lg for lg in spec.ligaments if lg.name in names]
+    return LigamentLaw.from_specs(ligs, spec.curves, np.full(len(ligs), 0.010)), ligs
+
+
+def test_slack_ligament_gives_zero_even_when_shortening_fast(spec):
+    law, _ = _law(spec, ["ALL_C3-C4"])
+    assert law.force(np.array([0.009]), np.array([-1.0]))[0] == 0.0
+    assert law.force(np.array([0.009]), np.array([+1.0]))[0] == 0.0  # slack: no damping either
+    assert law.force(np.array([0.010]), np.array([0.0]))[0] == 0.0
+
+
+def test_stretched_ligament_follows_its_table(spec):
+    law, ligs = _law(spec, ["ALL_C3-C4"])
+    table = spec.curves[ligs[0].curve]
+    for d_mm, f_n in zip(table.x[1:], table.y[1:]):
+        f = law.force(np.array([0.010 + d_mm * 1e-3]), np.array([0.0]))[0]
+        assert f == pytest.approx(f_n, rel=1e-9)
+    # beyond the last point: linear extension with the last slope
+    slope = (table.y[-1] - table.y[-2]) / (table.x[-1] - table.x[-2])
+    f = law.force(np.array([0.010 + (table.x[-1] + 1.0) * 1e-3]), np.array([0.0]))[0]
+    assert f == pytest.approx(table.y[-1] + slope, rel=1e-9)
+
+
+def test_damping_acts_only_while_taut(spec):
+    law, _ = _law(spec, ["ALL_C3-C4"])
+    f_static = law.force(np.array([0.0115]), np.array([0.0]))[0]
+    f_moving = law.force(np.array([0.0115]), np.array([0.1]))[0]
+    assert f_moving - f_static == pytest.approx(300.0 * 0.1)  # seed: 300 kg/s
+    # shortening fast while taut: total clipped at zero, never compressive
+    assert law.force(np.array([0.0101]), np.array([-10.0]))[0] == 0.0
+
+
+def test_disc_tension_differs_from_compression(spec):
+    law = DiscLaw.from_specs(spec.discs[:1])  # C2-C3: tension 63.5, compression 637.5 N/mm (Table 2)
+    z = np.zeros((1, 3))
+    f_t, _ = law.generalized_force(np.array([[0, 0, 1e-4]]), z, z, z)
+    f_c, _ = law.generalized_force(np.array([[0, 0, -1e-4]]), z, z, z)
+    assert f_t[0, 2] == pytest.approx(-63.5e3 * 1e-4)
+    assert f_c[0, 2] == pytest.approx(637.5e3 * 1e-4)
+    f_a, _ = law.generalized_force(np.array([[1e-4, 0, 0]]), z, z, z)
+    f_p, _ = law.generalized_force(np.array([[-1e-4, 0, 0]]), z, z, z)
+    assert (f_a[0, 0], f_p[0, 0]) == (pytest.approx(-6.2), pytest.approx(5.0))  # 62 vs 50 N/mm
+
+
+def test_disc_flexion_differs_from_extension(spec):
+    law = DiscLaw.from_specs(spec.discs[:1])
+    z = np.zeros((1, 3))
+    th = np.radians(4.0)
+    _, m_f = law.generalized_force(z, np.array([[th, 0, 0]]), z, z)
+    _, m_e = law.generalized_force(z, np.array([[-th, 0, 0]]), z, z)
+    assert m_f[0, 0] < 0 < m_e[0, 0]
+    assert abs(m_f[0, 0]) != pytest.approx(abs(m_e[0, 0]), rel=0.05)
+    xp, fp = (np.array(v) for v in (law.flex[0][0], law.flex[0][1]))
+    assert -m_f[0, 0] == pytest.approx(interp_linear_extrap(np.array([th]), xp, fp)[0])
+
+
+def test_dynamic_stiffness_factor_doubles_springs_not_damping(spec):
+    law = DiscLaw.from_specs(spec.discs[:1])
+    t = np.array([[1e-4, 0, 0]])
+    v = np.array([[1e-3, 0, 0]])
+    z = np.zeros((1, 3))
+    f_s, _ = law.generalized_force(t, z, z, z)
+    f_d, _ = law.generalized_force(t, z, z, z, dynamic=True)
+    assert f_d[0, 0] == pytest.approx(2.0 * f_s[0, 0])  # seed section 4
+    f_v, _ = law.generalized_force(z, z, v, z, dynamic=True)
+    assert f_v[0, 0] == pytest.approx(-1000.0 * 1e-3)
+
+
+def test_cardan_angles_round_trip():
+    a, b, c = 0.3, -0.2, 0.5
+    ry = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    rx = np.array([[1, 0, 0], [0, np.cos(b), -np.sin(b)], [0, np.sin(b), np.cos(b)]])
+    rz = np.array([[np.cos(c), -np.sin(c), 0], [np.sin(c), np.cos(c), 0], [0, 0, 1]])
+    assert np.allclose(cardan_yxz((ry @ rx @ rz)[None])[0], [a, b, c])
