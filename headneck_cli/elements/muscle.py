@@ -58,22 +58,23 @@ class MuscleSpec(Strict):
 #   Af) frozen over the step -> unconditionally stable, no overshoot;
 # * fascicle mechanics: VM's lumped fascicle-end mass (half the muscle mass) between tendon and CE (vm_ref 4),
 #   integrated by linearly implicit (Rosenbrock-)Euler: one Newton step of backward Euler with the analytic stiffness
-#   and damping of F_SE - F_CE. Stable at any dt tried (1 us .. 2 ms); first order. Use dt <= 1 ms (see tests).
+#   and damping of F_SE - F_CE (FV's length dependence left out of the Jacobian). Stable at any dt tried
+#   (10 us .. 2 ms); first order: dt = 1 ms is within 1 % F0 of dt = 0.1 ms (tests). Use dt <= 1 ms.
 #
 # Guards (a NaN in MuJoCo ctrl silently resets the simulation):
 # * L used in every curve is clipped to L_RANGE = [0.4, 1.8] L0, the state L too (then V = 0 at the stop);
 # * nf >= NF_MIN = 0.1 (nf reaches 0 at L_eff = 1.72 L0 for slow fibres, vm_ref 6); Af's base >= 0;
 # * FV shortening: V clipped at Vmax (FV = 0 beyond, VM lets it go negative) and 1 + cV0 + cV1 L >= FV_DEN_MARGIN,
 #   which removes the pole of the fast-fibre curve at L < 0.512 L0 (inactive for L >= 0.523 L0);
-# * lengthening and shortening branches are evaluated on V+ = max(V, 0) and V- = min(V, 0), so no branch ever divides by
-#   zero; softplus curves via logaddexp (no overflow), their slopes as exp(z - softplus(z)) <= 1;
+# * FV is one rational function whose coefficients are chosen by the sign of V, so the unused branch is never
+#   evaluated (no division by zero); softplus curves via logaddexp (no overflow), slopes as exp(z - softplus(z)) <= 1;
+# * powers as exp(p log x) with x >= 1e-300; Af's exponent floored at exp(-40) (Af < 1e-17, no slow underflow path);
 # * L_eff: 1 - Af >= ONE_MINUS_AF_MIN = 1e-3 (vm_ref 6); the mechanics' stiffness and damping are clipped >= 0 in the
 #   implicit denominator; F_CE >= 0 (VM clips it too).
 # =====================================================================================================================
 
-import functools  # noqa: E402
 import math  # noqa: E402
-from dataclasses import dataclass  # noqa: E402
+from dataclasses import dataclass, field  # noqa: E402
 
 import numpy as np  # noqa: E402
 from numpy.typing import ArrayLike, NDArray  # noqa: E402
@@ -185,10 +186,13 @@ GENERIC: dict[str, Const] = {
     "c1": _c(23.0, "1", "seed", "Table 3, PE1 c_1"),
     "k1": _c(0.046, "1", "seed", "Table 3, PE1 k_1"),
     "lr1": _c(1.17, "1", "seed", "Table 3, PE1 L_r1 (in units of L_max)"),
-    "eta": _c(0.001, "F0/(L0/s)", "seed", "Table 3, PE1 eta (slow column; generic)", "medium",
-              "chosen over the VM 3.1.5 software default 0.01 (vm_ref 3): seed and the CellML transcription of "
-              "Cheng 2000 both give 0.001; 0.01 is VM's stabiliser for explicit solvers, which the implicit "
-              "scheme here does not need. Selectable via make_params(eta=...)"),
+    "eta": _c(0.01, "F0/(L0/s)", "vm_ref", "sections 3 and 6: VM 3.1.5 BuildFiberTypes default 0.01 (also HBP, NAG)",
+              "medium",
+              "chosen over seed Table 3's printed 0.001 (also CellML's Cheng 2000 transcription): 0.01 is the default "
+              "of the VM 3.1.5 software the seed ran, which VM calls crucial for stabilising the lumped-mass/tendon "
+              "oscillator: with 0.001, eta alone damps it at a damping ratio of 0.01-0.1 (~470 Hz) once the tendon "
+              "carries ~F0 (estimate over the benchmark's 138 elements). Whether Cheng's human database overrode it "
+              "is unverified. Selectable: make_params(eta=...)"),
     "c2": _c(-0.020, "1", "seed", "Table 3, PE2 c_2"),
     "k2": _c(-21.0, "1", "seed", "Table 3, PE2 k_2"),
     "lr2": _c(0.70, "L0", "seed", "Table 3, PE2 L_r2"),
@@ -222,47 +226,83 @@ def _type_row(name: str) -> Arr:
     return np.array([FIBRE_TYPES[t][name].value for t in FIBRE_ORDER])
 
 
-class _T:
-    """Per-fibre-type constants as (2,) rows in FIBRE_ORDER (broadcast against (N, 2) arrays)."""
-
-    omega, beta, rho = _type_row("omega"), _type_row("beta"), _type_row("rho")
-    vmax, cv0, cv1 = _type_row("vmax"), _type_row("cv0"), _type_row("cv1")
-    av0, av1, av2, bv = _type_row("av0"), _type_row("av1"), _type_row("av2"), _type_row("bv")
-    cy, vy, ty = _type_row("cy"), _type_row("vy"), _type_row("ty")
-
-
 _G = {k: c.value for k, c in GENERIC.items()}
 _C1, _K1, _LR1 = _G["c1"], _G["k1"], _G["lr1"]
 _C2, _K2, _LR2 = _G["c2"], _G["k2"], _G["lr2"]
 _CT, _KT, _LRT = _G["ct"], _G["kt"], _G["lrt"]
+_TINY = 1e-300  # floor of the bases of logs (exact 0 would give -inf and a warning)
+_LOG_MIN = -40.0  # floor of log(base^nf) in Af
 
 
 # ---- parameters and state -------------------------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)
-class MuscleParams:
-    """Per-element parameters (arrays over N elements) and the motor-unit layout (N x U).
+class _Kernel:
+    """Constants of `step` pre-broadcast to full array shapes (same-shape numpy ops are ~2x cheaper than broadcasts).
+    Per unit: (U, N); per fibre type: (2, N); per element: (N,)."""
 
-    Columns 0..n_cols_slow-1 hold slow units, the rest fast units; unused columns have zero PCSA and are never
-    recruited. Build with :func:`make_params`.
-    """
+    blocks: Arr  # (2, U) 1 where a unit row belongs to the fibre type
+    type: NDArray[np.int64]  # (U,) fibre-type index of each unit row
+    thr: Arr
+    gain: Arr
+    fmin: Arr
+    pcsa: Arr
+    tf1: Arr
+    tf2: Arr
+    tf3: Arr
+    tf4: Arr
+    as1: Arr
+    as2: Arr
+    nfa: Arr  # nf0 - nf1
+    nf1: Arr
+    inv_af: Arr
+    ts: Arr  # (U, 1)
+    beta: Arr
+    inv_omega: Arr
+    rho_m1: Arr
+    kdfl: Arr  # -rho beta / omega
+    vmax: Arr
+    cv0: Arr
+    cv1: Arr
+    av0: Arr
+    av1: Arr
+    av2: Arr
+    bv: Arr
+    yield_types: tuple[int, ...]  # fibre types with c_Y > 0
+    cy: tuple[float, float]
+    neg_inv_vy: tuple[float, float]
+    ty: tuple[float, float]
+    inv_l0: Arr
+    z_scale: Arr  # 1 / (Lmax k1)
+    c1_inv_lmax: Arr
+    lt_scale: Arr  # 1 / (L0T kT)
+    ct_l0_l0t: Arr  # cT L0 / L0T
+    mu: Arr  # normalised lumped mass m L0 / F0 [s^2]
+
+
+@dataclass(frozen=True)
+class MuscleParams:
+    """Per-element parameters (arrays over N elements) and the motor-unit layout. Build with :func:`make_params`.
+
+    Unit arrays are (U, N): rows 0..n_rows_slow-1 hold slow units, the others fast units (recruitment order);
+    unused rows of an element have zero PCSA and are never recruited."""
 
     f0: Arr  # N, F0 = PCSA x specific tension
     l0: Arr  # m, optimal fascicle length
     l0t: Arr  # m, tendon length at F0 (seed 6.3: 1.05 x slack)
     lmax: Arr  # L0, fascicle length at the maximal anatomical length (seed 6.3: 1.1-1.42)
     mass: Arr  # kg, lumped fascicle-end mass (half the muscle mass, vm_ref 4)
-    slow_fraction: Arr  # 1, fraction of PCSA in slow fibres (fast = 1 - slow)
+    slow_fraction: Arr  # fraction of PCSA in slow fibres (fast = 1 - slow)
     n_slow: NDArray[np.int64]
     n_fast: NDArray[np.int64]
-    unit_pcsa: Arr  # N x U, fraction of the muscle PCSA in each unit (rows sum to 1)
-    unit_threshold: Arr  # N x U, recruitment threshold on the activation (2.0 = unused column)
-    unit_gain: Arr  # N x U, (fmax - fmin) / (1 - threshold)
-    n_cols_slow: int
+    unit_pcsa: Arr  # (U, N) fraction of the muscle PCSA in each unit (columns sum to 1)
+    unit_threshold: Arr  # (U, N) recruitment threshold on the activation (2.0 = unused row)
+    n_rows_slow: int
     eta: float  # F0/(L0/s)
     tl: float  # L0^2 s
     use_leff: bool  # True: VM 3.1.5 L_eff state; False: VM 4.0 (L_eff = L)
+    k: _Kernel = field(repr=False)
 
     @property
     def n(self) -> int:
@@ -271,8 +311,8 @@ class MuscleParams:
 
 @dataclass(frozen=True)
 class MuscleState:
-    """Normalised Virtual Muscle state (arrays): L [L0], V [L0/s] per element; per unit (N x U) f_int, f_eff
-    [f0.5], S, L_eff [L0] and the cached Af of this state; Y per element and fibre type (N x 2)."""
+    """Normalised Virtual Muscle state: L [L0] and V [L0/s, shortening < 0] per element (N,); per motor unit (U, N)
+    f_int, f_eff [f0.5], S, L_eff [L0] and the Af of this state (cached); yield Y per fibre type (2, N)."""
 
     L: Arr
     V: Arr
@@ -306,86 +346,83 @@ def make_params(
     ur: float = GENERIC["ur"].value,
     use_leff: bool = True,
 ) -> MuscleParams:
-    """Build element parameters. Units per type apportioned by VM's "default" rule (vm_ref 5): unit j of a type of
-    rank RR with N units gets frac (RR + j) / sum_i (RR + i); thresholds U_th = max(0.001, Ur x cumulative PCSA
-    including the unit), slow units first. F0 = PCSA x specific tension (default 50 N/cm^2, seed 8.5; Table 4's
-    31.8 N/cm^2 is GENERIC["sigma_table"]). Lumped mass = 0.5 x 1060 kg/m^3 x PCSA x L0 (vm_ref 4)."""
-    pcsa = np.atleast_1d(np.asarray(pcsa_m2, dtype=float))
-    n = pcsa.shape[0]
+    """Element parameters from arrays over N elements (SI). Units of a type of rank RR with n units get VM's "default"
+    PCSA shares frac (RR + j) / sum_i (RR + i), j = 1..n (vm_ref 5); thresholds U_th = max(0.001, Ur x cumulative PCSA
+    up to and including the unit, slow units first). F0 = PCSA x specific tension (default 50 N/cm^2, seed 8.5;
+    Table 4's 31.8 N/cm^2 is GENERIC["sigma_table"]). Lumped mass = 0.5 x 1060 kg/m^3 x PCSA x L0 (vm_ref 4)."""
+    inputs = (pcsa_m2, l0_m, l0t_m, lmax_ratio, slow_fraction, n_slow, n_fast)
+    try:
+        shape = np.broadcast_shapes(*(np.shape(x) for x in inputs))
+    except ValueError:
+        raise HeadneckError("per-element arrays have different lengths", field="muscle_params") from None
+    if len(shape) > 1:
+        raise HeadneckError(f"per-element arrays must be 1-D; got shape {shape}", field="muscle_params")
+    n = shape[0] if shape else 1
+    pcsa = _arr(pcsa_m2, n, "pcsa")
     l0, l0t, lmax = _arr(l0_m, n, "l0"), _arr(l0t_m, n, "l0t"), _arr(lmax_ratio, n, "lmax_ratio")
     fs = _arr(slow_fraction, n, "slow_fraction")
     ns = np.broadcast_to(np.asarray(n_slow), (n,)).astype(np.int64)
     nfst = np.broadcast_to(np.asarray(n_fast), (n,)).astype(np.int64)
-    checks = [
-        (pcsa, "pcsa", "must be > 0"), (l0, "l0", "must be > 0"), (l0t, "l0t", "must be > 0"),
-        (lmax - 1.0, "lmax_ratio", "must be > 1 (L_max is in units of L0)"),
-    ]
-    for a, field, reason in checks:
-        if not np.all(np.isfinite(a) & (a > 0)):
-            raise HeadneckError(f"{reason}; got {a[~(np.isfinite(a) & (a > 0))][0]!r}", field=field)
+    for a, name, reason in ((pcsa, "pcsa", "must be > 0"), (l0, "l0", "must be > 0"), (l0t, "l0t", "must be > 0"),
+                            (lmax - 1.0, "lmax_ratio", "must be > 1 (L_max is in units of L0)")):
+        bad = ~(np.isfinite(a) & (a > 0))
+        if bad.any():
+            raise HeadneckError(f"{reason}; element {int(np.argmax(bad))}", field=name)
     if np.any((fs < 0) | (fs > 1)):
         raise HeadneckError("must lie in [0, 1]", field="slow_fraction")
     if np.any((ns < 0) | (nfst < 0)) or np.any((fs > 0) & (ns == 0)) or np.any((fs < 1) & (nfst == 0)):
         raise HeadneckError("each fibre type with a non-zero fraction needs >= 1 motor unit", field="motor_units")
-    if not (0 < ur <= 1):
-        raise HeadneckError(f"U_r must lie in (0, 1]; got {ur}", field="ur")
+    if not 0 < ur <= 1:
+        raise HeadneckError(f"must lie in (0, 1]; got {ur}", field="ur")
     if not (specific_tension_pa > 0 and eta >= 0 and tl_s > 0):
         raise HeadneckError("specific tension and T_L must be > 0, eta >= 0", field="vm_constants")
 
     ws, wf = max(1, int(ns.max())), max(1, int(nfst.max()))
     u = ws + wf
-    upcsa = np.zeros((n, u))
+    upcsa = np.zeros((u, n))
+    used = np.zeros((u, n), dtype=bool)
     for i in range(n):
-        for col0, cnt, frac, rank in ((0, ns[i], fs[i], 1), (ws, nfst[i], 1.0 - fs[i], 2)):
+        for row0, cnt, frac, rank in ((0, ns[i], fs[i], 1), (ws, nfst[i], 1.0 - fs[i], 2)):
             if cnt:
                 w = rank + np.arange(1, cnt + 1, dtype=float)
-                upcsa[i, col0:col0 + cnt] = frac * w / w.sum()
-    used = np.zeros((n, u), dtype=bool)
-    used[:, :ws] = np.arange(ws)[None, :] < ns[:, None]
-    used[:, ws:] = np.arange(wf)[None, :] < nfst[:, None]
-    cum = np.cumsum(upcsa, axis=1)  # slow block first = recruitment order
-    th = np.where(used, np.maximum(_G["u_th_min"], ur * cum), 2.0)
-    col = _columns(ws, wf)
-    gain = (col.fmax - col.fmin) / np.maximum(1.0 - th, 1e-6)
+                upcsa[row0:row0 + cnt, i] = frac * w / w.sum()
+                used[row0:row0 + cnt, i] = True
+    th = np.where(used, np.maximum(_G["u_th_min"], ur * np.cumsum(upcsa, axis=0)), 2.0)
     f0 = pcsa * specific_tension_pa
     mass = _G["mass_fraction"] * _G["density"] * pcsa * l0
+    utype = np.array([0] * ws + [1] * wf, dtype=np.int64)
+
+    def per_unit(name: str) -> Arr:
+        return np.repeat(_type_row(name)[utype][:, None], n, axis=1)
+
+    def per_type(values: Arr) -> Arr:
+        return np.repeat(np.asarray(values, float)[:, None], n, axis=1)
+
+    fmin, fmax = per_unit("fmin"), per_unit("fmax")
+    t = {k: _type_row(k) for k in ("beta", "omega", "rho", "vmax", "cv0", "cv1", "av0", "av1", "av2", "bv", "cy",
+                                   "vy", "ty")}
+    kern = _Kernel(
+        blocks=np.stack([utype == 0, utype == 1]).astype(float), type=utype,
+        thr=th, gain=(fmax - fmin) / np.maximum(1.0 - th, 1e-6), fmin=fmin, pcsa=upcsa,
+        tf1=per_unit("tf1"), tf2=per_unit("tf2"), tf3=per_unit("tf3"), tf4=per_unit("tf4"),
+        as1=per_unit("as1"), as2=per_unit("as2"), nfa=per_unit("nf0") - per_unit("nf1"), nf1=per_unit("nf1"),
+        inv_af=1.0 / per_unit("af"), ts=_type_row("ts")[utype][:, None],
+        beta=per_type(t["beta"]), inv_omega=per_type(1.0 / t["omega"]), rho_m1=per_type(t["rho"] - 1.0),
+        kdfl=per_type(-t["rho"] * t["beta"] / t["omega"]), vmax=per_type(t["vmax"]), cv0=per_type(t["cv0"]),
+        cv1=per_type(t["cv1"]), av0=per_type(t["av0"]), av1=per_type(t["av1"]), av2=per_type(t["av2"]),
+        bv=per_type(t["bv"]), yield_types=tuple(int(i) for i in np.flatnonzero(t["cy"] > 0)),
+        cy=tuple(t["cy"]), neg_inv_vy=tuple(-1.0 / t["vy"]), ty=tuple(t["ty"]),
+        inv_l0=1.0 / l0, z_scale=1.0 / (lmax * _K1), c1_inv_lmax=_C1 / lmax, lt_scale=1.0 / (l0t * _KT),
+        ct_l0_l0t=_CT * l0 / l0t, mu=mass * l0 / f0,
+    )
     return MuscleParams(
         f0=f0, l0=l0, l0t=l0t, lmax=lmax, mass=mass, slow_fraction=fs, n_slow=ns, n_fast=nfst,
-        unit_pcsa=upcsa, unit_threshold=th, unit_gain=gain, n_cols_slow=ws,
-        eta=float(eta), tl=float(tl_s), use_leff=bool(use_leff),
+        unit_pcsa=upcsa, unit_threshold=th, n_rows_slow=ws, eta=float(eta), tl=float(tl_s),
+        use_leff=bool(use_leff), k=kern,
     )
 
 
-@dataclass(frozen=True)
-class _Cols:
-    type: NDArray[np.int64]  # (U,) fibre-type index of each column
-    starts: NDArray[np.int64]  # reduceat starts of the two type blocks
-    af: Arr
-    nf0: Arr
-    nf1: Arr
-    tf1: Arr
-    tf2: Arr
-    tf3: Arr
-    tf4: Arr
-    as1: Arr
-    as2: Arr
-    ts: Arr
-    fmin: Arr
-    fmax: Arr
-
-
-@functools.lru_cache(maxsize=32)
-def _columns(ws: int, wf: int) -> _Cols:
-    t = np.array([0] * ws + [1] * wf, dtype=np.int64)
-
-    def row(name: str) -> Arr:
-        return _type_row(name)[t][None, :]
-
-    return _Cols(t, np.array([0, ws]), *(row(k) for k in
-                 ("af", "nf0", "nf1", "tf1", "tf2", "tf3", "tf4", "as1", "as2", "ts", "fmin", "fmax")))
-
-
-# ---- curves (normalised; public for tests and plots) ----------------------------------------------------------------
+# ---- curves (normalised; public for tests and plots; the kernel below re-implements them with derivatives) --------
 
 
 def _clipL(L: ArrayLike) -> Arr:
@@ -398,35 +435,32 @@ def _fibre(fibre: str) -> int:
     return FIBRE_ORDER.index(fibre)
 
 
+def _tc(name: str, fibre: str) -> float:
+    return FIBRE_TYPES[FIBRE_ORDER[_fibre(fibre)]][name].value
+
+
 def force_length(L: ArrayLike, fibre: str) -> Arr:
-    """FL(L) = exp(-|(L^beta - 1)/omega|^rho) (seed Table 3), L in L0 (clipped to L_RANGE)."""
-    k = _fibre(fibre)
-    Lc = _clipL(L)
-    return np.exp(-np.abs((Lc ** _T.beta[k] - 1.0) / _T.omega[k]) ** _T.rho[k])
+    """FL(L) = exp(-|(L^beta - 1)/omega|^rho) (seed Table 3); L in L0, clipped to L_RANGE."""
+    return np.exp(-np.abs((_clipL(L) ** _tc("beta", fibre) - 1.0) / _tc("omega", fibre)) ** _tc("rho", fibre))
 
 
 def force_velocity(V: ArrayLike, L: ArrayLike, fibre: str) -> Arr:
-    """FV(V, L) (seed Table 3; '+' in the shortening denominator, vm_ref 2). V in L0/s, shortening < 0."""
-    k = _fibre(fibre)
+    """FV(V, L) (seed Table 3, '+' in the shortening denominator, vm_ref 2); V in L0/s (shortening < 0), V clipped
+    at Vmax and the fast pole guarded (see the block comment)."""
+    vmax, bv = _tc("vmax", fibre), _tc("bv", fibre)
     V = np.asarray(V, dtype=float)
     Lc = _clipL(L)
-    vmax = _T.vmax[k]
-    vn = np.clip(V, vmax, 0.0)
-    vp = np.maximum(V, 0.0)
-    c = np.maximum(_T.cv0[k] + _T.cv1[k] * Lc, FV_DEN_MARGIN - 1.0)
-    fv_s = (vmax - vn) / (vmax + c * vn)
-    a = _T.av0[k] + _T.av1[k] * Lc + _T.av2[k] * Lc * Lc
-    fv_l = (_T.bv[k] - a * vp) / (_T.bv[k] + vp)
-    return fv_s + fv_l - 1.0
+    vn, vp = np.clip(V, vmax, 0.0), np.maximum(V, 0.0)
+    c = np.maximum(_tc("cv0", fibre) + _tc("cv1", fibre) * Lc, FV_DEN_MARGIN - 1.0)
+    a = _tc("av0", fibre) + _tc("av1", fibre) * Lc + _tc("av2", fibre) * Lc * Lc
+    return (vmax - vn) / (vmax + c * vn) + (bv - a * vp) / (bv + vp) - 1.0
 
 
 def activation_frequency(f_eff: ArrayLike, L_eff: ArrayLike, fibre: str, Y: ArrayLike = 1.0, S: ArrayLike = 1.0) -> Arr:
     """Af = 1 - exp(-(Y S f_eff / (af nf))^nf), nf = nf0 + nf1 (1/L_eff - 1) (seed Table 3); f_eff in f0.5."""
-    k = _fibre(fibre)
-    row = {n: _type_row(n)[k] for n in ("af", "nf0", "nf1")}
-    nf = np.maximum(row["nf0"] + row["nf1"] * (1.0 / _clipL(L_eff) - 1.0), NF_MIN)
-    base = np.maximum(np.asarray(Y, float) * np.asarray(S, float) * np.asarray(f_eff, float), 0.0) / (row["af"] * nf)
-    return 1.0 - np.exp(-(base**nf))
+    nf = np.maximum(_tc("nf0", fibre) + _tc("nf1", fibre) * (1.0 / _clipL(L_eff) - 1.0), NF_MIN)
+    base = np.maximum(np.asarray(Y, float) * np.asarray(S, float) * np.asarray(f_eff, float), 0.0)
+    return 1.0 - np.exp(-((base / (_tc("af", fibre) * nf)) ** nf))
 
 
 def passive_pe1(L: ArrayLike, lmax: ArrayLike, V: ArrayLike = 0.0, eta: float = GENERIC["eta"].value) -> Arr:
@@ -436,7 +470,7 @@ def passive_pe1(L: ArrayLike, lmax: ArrayLike, V: ArrayLike = 0.0, eta: float = 
 
 
 def passive_pe2(L: ArrayLike) -> Arr:
-    """F_PE2 = min(0, c2 (exp(k2 (L - Lr2)) - 1)) (seed Table 3), in F0; VM multiplies it by Af (vm_ref 2)."""
+    """F_PE2 = min(0, c2 (exp(k2 (L - Lr2)) - 1)) (seed Table 3), in F0 (compressive); VM multiplies it by Af."""
     return np.minimum(0.0, _C2 * np.expm1(_K2 * (_clipL(L) - _LR2)))
 
 
@@ -445,124 +479,121 @@ def tendon_force(LT: ArrayLike) -> Arr:
     return _CT * _KT * np.logaddexp(0.0, (np.asarray(LT, float) - _LRT) / _KT)
 
 
-# ---- vectorised internals -------------------------------------------------------------------------------------------
+# ---- vectorised kernel ----------------------------------------------------------------------------------------------
 
 
-def _ce(p: MuscleParams, Lc: Arr, V: Arr, A: Arr) -> tuple[Arr, Arr, Arr]:
-    """Normalised CE force (before the >= 0 clip) and its partials d/dL, d/dV, for (N,) Lc, V and (N, 2) recruited
-    active PCSA A_t = sum_u PCSA_u Af_u. F_CE/F0 = PE1 + sum_t A_t (FL_t FV_t + PE2) (vm_ref 2)."""
-    L2 = Lc[:, None]
-    V2 = V[:, None]
-    # FL (N, 2)
-    lb = L2**_T.beta
-    u = (lb - 1.0) / _T.omega
-    au = np.abs(u)
-    aur1 = au ** (_T.rho - 1.0)
-    fl = np.exp(-aur1 * au)
-    dfl = -fl * _T.rho * aur1 * np.sign(u) * _T.beta * lb / (L2 * _T.omega)
-    # FV (N, 2), branches on V- and V+ (never divide by zero)
-    vn = np.clip(V2, _T.vmax, 0.0)
-    vp = np.maximum(V2, 0.0)
-    c = np.maximum(_T.cv0 + _T.cv1 * L2, FV_DEN_MARGIN - 1.0)
-    den_s = _T.vmax + c * vn
-    num_s = _T.vmax - vn
-    a = _T.av0 + (_T.av1 + _T.av2 * L2) * L2
-    den_l = _T.bv + vp
-    fv = num_s / den_s + (_T.bv - a * vp) / den_l - 1.0
-    dfv_dL = -num_s * _T.cv1 * vn / (den_s * den_s) - (_T.av1 + 2.0 * _T.av2 * L2) * vp / den_l
-    dfv_dV = np.where(
-        V2 > 0.0, -_T.bv * (1.0 + a) / (den_l * den_l), (V2 >= _T.vmax) * (-_T.vmax * (1.0 + c) / (den_s * den_s))
-    )
-    # PE2 (x Af), PE1 with viscosity
-    e2 = np.exp(_K2 * (Lc - _LR2))
-    neg = e2 > 1.0
-    pe2 = np.where(neg, _C2 * (e2 - 1.0), 0.0)
-    dpe2 = np.where(neg, _C2 * _K2 * e2, 0.0)
-    z = (Lc / p.lmax - _LR1) / _K1
+def _ce(k: _Kernel, Lc: Arr, V: Arr, A: Arr, eta: float) -> tuple[Arr, Arr, Arr]:
+    """Normalised CE force F_CE/F0 = PE1 + sum_t A_t (FL_t FV_t + PE2) before the >= 0 clip (vm_ref 2) and its
+    partials d/dL, d/dV; Lc, V (N,), A (2, N) = recruited active PCSA sum_u PCSA_u Af_u per fibre type.
+    The partials steer the implicit step only: they omit FV's dependence on L (exact at V = 0) and the guards'
+    clips."""
+    inv_l = 1.0 / Lc
+    lb = np.exp(k.beta * np.log(Lc))  # L^beta
+    u = (lb - 1.0) * k.inv_omega
+    au = np.maximum(np.abs(u), _TINY)
+    aur1 = np.exp(k.rho_m1 * np.log(au))  # |u|^(rho - 1)
+    fl = np.exp(-(aur1 * au))
+    dfl = fl * aur1 * np.sign(u) * lb * (k.kdfl * inv_l)
+    # FV = (n0 + n1 v)/(d0 + d1 v): shortening (V <= 0) n = Vmax - v, d = Vmax + c(L) v; lengthening n = bv - a(L) v,
+    # d = bv + v. One rational function with branch-selected coefficients, so no branch ever divides by zero.
+    pos = V > 0.0
+    vc = np.maximum(V, k.vmax)
+    c = np.maximum(k.cv0 + k.cv1 * Lc, FV_DEN_MARGIN - 1.0)
+    a = k.av0 + (k.av1 + k.av2 * Lc) * Lc
+    n0 = np.where(pos, k.bv, k.vmax)
+    n1 = np.where(pos, -a, -1.0)
+    d1 = np.where(pos, 1.0, c)
+    num = n0 + n1 * vc
+    den = n0 + d1 * vc  # d0 = n0 in both branches
+    fv = num / den
+    dfv_dv = n0 * (n1 - d1) / (den * den)
+    e2 = np.exp(_K2 * Lc - _K2 * _LR2)
+    comp = e2 > 1.0  # PE2 active below Lr2
+    pe2 = (_C2 * e2 - _C2) * comp
+    dpe2 = (_C2 * _K2) * e2 * comp
+    z = Lc * k.z_scale - _LR1 / _K1
     sp = np.logaddexp(0.0, z)
-    f = _C1 * _K1 * sp + p.eta * V + (A * (fl * fv + pe2[:, None])).sum(1)
-    dL = _C1 * np.exp(z - sp) / p.lmax + (A * (dfl * fv + fl * dfv_dL + dpe2[:, None])).sum(1)
-    dV = p.eta + (A * fl * dfv_dV).sum(1)
-    return f, dL, dV
+    act = A * (fl * fv + pe2)
+    dact_dl = A * (dfl * fv + dpe2)
+    dact_dv = A * fl * dfv_dv
+    f = (_C1 * _K1) * sp + eta * V + act[0] + act[1]
+    dl = k.c1_inv_lmax * np.exp(z - sp) + dact_dl[0] + dact_dl[1]
+    dv = eta + dact_dv[0] + dact_dv[1]
+    return f, dl, dv
 
 
-def _af(p: MuscleParams, col: _Cols, L_eff: Arr, Y: Arr, S: Arr, f_eff: Arr) -> Arr:
-    Le = np.clip(L_eff, *L_RANGE)
-    nf = np.maximum(col.nf0 + col.nf1 * (1.0 / Le - 1.0), NF_MIN)
-    base = np.maximum(Y[:, col.type] * S * f_eff, 0.0) / (col.af * nf)
-    return 1.0 - np.exp(-(base**nf))
+def _af(k: _Kernel, L_eff: Arr, ys: Arr, f_eff: Arr) -> Arr:
+    """Af per unit (seed Table 3); ys = Y S. base^nf as exp(nf log base), base floored at 1e-300 (>= 0 guard) and
+    nf log base at -40 (Af < 1e-17; avoids the slow underflow path of exp)."""
+    nf = np.maximum(k.nfa + k.nf1 / np.minimum(np.maximum(L_eff, L_RANGE[0]), L_RANGE[1]), NF_MIN)
+    base = np.maximum(ys * f_eff * k.inv_af / nf, _TINY)
+    return 1.0 - np.exp(-np.exp(np.maximum(nf * np.log(base), _LOG_MIN)))
 
 
-def _fenv(p: MuscleParams, col: _Cols, activation: Arr) -> Arr:
+def _fenv(k: _Kernel, a: Arr) -> Arr:
     """Natural discrete recruitment (vm_ref 5): f_env = fmin + (fmax - fmin)(U - U_th)/(1 - U_th) for U >= U_th."""
-    du = activation[:, None] - p.unit_threshold
-    return np.where(du >= 0.0, col.fmin + p.unit_gain * du, 0.0)
+    du = a - k.thr
+    return np.where(du >= 0.0, k.fmin + k.gain * du, 0.0)
 
 
 def _activation(p: MuscleParams, activation: ArrayLike) -> Arr:
-    a = np.broadcast_to(np.asarray(activation, dtype=float), (p.n,))
-    return np.clip(a, 0.0, 1.0)
+    return np.minimum(np.maximum(activation, 0.0), 1.0) + np.zeros(p.n)
 
 
-def _steady(p: MuscleParams, col: _Cols, a: Arr, L: Arr) -> tuple[Arr, Arr, Arr, Arr, Arr]:
+def _steady(p: MuscleParams, a: Arr, L: Arr) -> tuple[Arr, Arr, Arr, Arr, Arr]:
     """Steady activation states at constant U and fascicle length L, V = 0: f_int = f_eff = f_env, S = a_s(f_env),
     Y = 1, L_eff = L. Returns f_env, S, Y, L_eff, Af."""
-    fenv = _fenv(p, col, a)
-    S = np.where(fenv >= _G["sag_fenv"], col.as2, col.as1)
-    Y = np.ones((p.n, 2))
-    L_eff = np.broadcast_to(np.clip(L, *L_RANGE)[:, None], fenv.shape).copy()
-    return fenv, S, Y, L_eff, _af(p, col, L_eff, Y, S, fenv)
-
-
-def _active_pcsa(p: MuscleParams, col: _Cols, af: Arr) -> Arr:
-    return np.add.reduceat(p.unit_pcsa * af, col.starts, axis=1)
+    k = p.k
+    fenv = _fenv(k, a)
+    S = np.where(fenv >= _G["sag_fenv"], k.as2, k.as1)
+    Y = np.ones((2, p.n))
+    L_eff = np.repeat(np.clip(L, *L_RANGE)[None, :], fenv.shape[0], axis=0)
+    return fenv, S, Y, L_eff, _af(k, L_eff, S * Y[k.type], fenv)
 
 
 # ---- public API -----------------------------------------------------------------------------------------------------
 
 
 def activation_at(t: float, level: ArrayLike, onset_delay: ArrayLike) -> Arr:
-    """Seed 6.4: activation steps from 0 to ``level`` at t = ``onset_delay`` (s), per element."""
+    """Seed 6.4: each element's activation steps from 0 to ``level`` at t = ``onset_delay`` [s]."""
     return np.where(t >= np.asarray(onset_delay, float), np.asarray(level, float), 0.0)
 
 
 def isometric_force(params: MuscleParams, fascicle_length: ArrayLike, activation: ArrayLike) -> Arr:
-    """Steady isometric CE force [N] at a normalised fascicle length (L0 units), V = 0, constant activation 0-1."""
+    """Steady isometric CE force [N] at a normalised fascicle length [L0], V = 0, constant activation 0-1."""
     p = params
-    col = _columns(p.n_cols_slow, p.unit_pcsa.shape[1] - p.n_cols_slow)
     Lc = np.clip(np.broadcast_to(np.asarray(fascicle_length, float), (p.n,)), *L_RANGE)
-    *_, af = _steady(p, col, _activation(p, activation), Lc)
-    f, _, _ = _ce(p, Lc, np.zeros(p.n), _active_pcsa(p, col, af))
+    *_, af = _steady(p, _activation(p, activation), Lc)
+    f, _, _ = _ce(p.k, Lc, np.zeros(p.n), p.k.blocks @ (p.k.pcsa * af), p.eta)
     return p.f0 * np.maximum(f, 0.0)
 
 
 def initial_state(params: MuscleParams, path_length: ArrayLike, activation: ArrayLike = 0.0) -> MuscleState:
-    """Isometric equilibrium start: steady activation states for ``activation`` and the fascicle length L at which
-    F_SE((L_path - L0 L)/L0T) = F_CE(L, V = 0), found by bisection on L_RANGE (V = 0, L_eff = L). VM itself starts
-    from a closed-form passive estimate with L_eff = 1 and S = a_s1 (vm_ref 4); here the exact steady state."""
+    """Isometric equilibrium start: steady activation states for ``activation`` and the fascicle length L with
+    F_SE((L_path - L0 L)/L0T) = F_CE(L, V = 0), by bisection on L_RANGE (V = 0, L_eff = L). VM itself starts from a
+    closed-form passive estimate with L_eff = 1 and S = a_s1 (vm_ref 4); this is the exact steady state instead."""
     p = params
-    col = _columns(p.n_cols_slow, p.unit_pcsa.shape[1] - p.n_cols_slow)
     a = _activation(p, activation)
     lp = _arr(path_length, p.n, "path_length")
     zeros = np.zeros(p.n)
 
     def resid(L: Arr) -> Arr:
-        *_, af = _steady(p, col, a, L)
-        f, _, _ = _ce(p, L, zeros, _active_pcsa(p, col, af))
+        *_, af = _steady(p, a, L)
+        f, _, _ = _ce(p.k, L, zeros, p.k.blocks @ (p.k.pcsa * af), p.eta)
         return tendon_force((lp - p.l0 * L) / p.l0t) - np.maximum(f, 0.0)
 
     lo, hi = np.full(p.n, L_RANGE[0]), np.full(p.n, L_RANGE[1])
-    for _ in range(60):  # resid decreases with L; bracket shrinks to round-off
+    for _ in range(60):  # resid falls with L (tendon shortens, CE lengthens); the bracket shrinks to round-off
         mid = 0.5 * (lo + hi)
-        pos = resid(mid) > 0.0
-        lo, hi = np.where(pos, mid, lo), np.where(pos, hi, mid)
+        up = resid(mid) > 0.0
+        lo, hi = np.where(up, mid, lo), np.where(up, hi, mid)
     L = 0.5 * (lo + hi)
-    fenv, S, Y, L_eff, af = _steady(p, col, a, L)
+    fenv, S, Y, L_eff, af = _steady(p, a, L)
     return MuscleState(L=L, V=zeros, f_int=fenv.copy(), f_eff=fenv, S=S, L_eff=L_eff, af=af, Y=Y)
 
 
 def musculotendon_force(params: MuscleParams, state: MuscleState, path_length: ArrayLike) -> Arr:
-    """Tendon (= musculotendon) force [N] of a state at a path length [m] (seed Table 3, F_SE)."""
+    """Tendon (= musculotendon) force [N] of a state at a path length [m] (F_SE, seed Table 3)."""
     p = params
     return p.f0 * tendon_force((np.asarray(path_length, float) - p.l0 * state.L) / p.l0t)
 
@@ -575,57 +606,62 @@ def step(
     activation: ArrayLike,
     dt: float,
 ) -> tuple[MuscleState, Arr]:
-    """Advance the Virtual Muscle state by dt [s] from the musculotendon path length [m] and velocity [m/s] at the
-    start of the step and the activation 0-1; returns the new state and the tendon force [N] at the end of the step
-    (path length extrapolated by path_velocity x dt). Scheme: see the block comment above (exact activation
-    updates, linearly implicit Euler for the fascicle mass; stable for any dt, accurate for dt <= 1 ms)."""
-    p, s = params, state
+    """Advance the state by dt [s], given the musculotendon path length [m] and velocity [m/s] at the start of the
+    step and the activation 0-1 per element. Returns the new state and the tendon force [N] at the end of the step
+    (path length extrapolated by path_velocity x dt). Scheme: exact activation updates, linearly implicit Euler for
+    the fascicle mass (block comment above); stable for any dt, first order, use dt <= 1 ms."""
+    p, s, k = params, state, params.k
     if not dt > 0:
-        raise HeadneckError(f"dt must be > 0; got {dt!r}", field="dt")
-    col = _columns(p.n_cols_slow, p.unit_pcsa.shape[1] - p.n_cols_slow)
-    a = _activation(p, activation)
-    Lc = np.clip(s.L, *L_RANGE)
-    L2 = Lc[:, None]
+        raise HeadneckError(f"must be > 0; got {dt!r}", field="dt")
+    a = np.minimum(np.maximum(activation, 0.0), 1.0)  # scalar or (N,)
+    Lc = np.minimum(np.maximum(s.L, L_RANGE[0]), L_RANGE[1])
 
-    # -- activation dynamics (per unit), coefficients frozen over the step
-    fenv = _fenv(p, col, a)
-    tf = np.where(s.f_int >= s.f_eff, col.tf1 * (L2 * L2) + col.tf2 * fenv, (col.tf3 + col.tf4 * s.af) / L2)
-    r = dt / tf
-    e = np.exp(-r)
+    # activation dynamics per unit (seed Table 3), coefficients frozen over the step, exact solutions
+    fenv = _fenv(k, a)
+    tf = np.where(s.f_int >= s.f_eff, k.tf1 * (Lc * Lc) + k.tf2 * fenv, (k.tf3 + k.tf4 * s.af) / Lc)
+    r = (-dt) / tf
+    e = np.exp(r)
     d_int = s.f_int - fenv
     f_int = fenv + d_int * e
-    f_eff = fenv + (s.f_eff - fenv + d_int * r) * e  # exact solution of the two-stage cascade
-    a_s = np.where(s.f_eff >= _G["sag_fenv"], col.as2, col.as1)
-    S = a_s + (s.S - a_s) * np.exp(-dt / col.ts)
-    y_t = 1.0 - _T.cy * (1.0 - np.exp(-np.abs(s.V)[:, None] / _T.vy))
-    Y = y_t + (s.Y - y_t) * np.exp(-dt / _T.ty)
-    if p.use_leff:  # dL_eff/dt = (L - L_eff)^3 / (T_L (1 - Af)), exact: x = x0 / sqrt(1 + 2 dt x0^2 / tau)
-        x = s.L_eff - L2
-        tau = p.tl * np.maximum(1.0 - s.af, ONE_MINUS_AF_MIN)
-        L_eff = L2 + x / np.sqrt(1.0 + (2.0 * dt) * x * x / tau)
+    f_eff = fenv + (s.f_eff - fenv - d_int * r) * e  # two equal-time-constant first-order stages in cascade
+    a_s = np.where(s.f_eff >= _G["sag_fenv"], k.as2, k.as1)
+    S = a_s + (s.S - a_s) * np.exp((-dt) / k.ts)
+    Y = s.Y.copy()
+    for t in k.yield_types:  # dY/dt = (1 - cY (1 - exp(-|V|/VY)) - Y)/TY, exact for frozen V
+        y_t = 1.0 - k.cy[t] * (1.0 - np.exp(np.abs(s.V) * k.neg_inv_vy[t]))
+        Y[t] = y_t + (s.Y[t] - y_t) * math.exp(-dt / k.ty[t])
+    if p.use_leff:  # dx/dt = -x^3 / tau, x = L_eff - L, tau = T_L (1 - Af): x = x0 / sqrt(1 + 2 dt x0^2 / tau)
+        x = s.L_eff - Lc
+        L_eff = Lc + x / np.sqrt(1.0 + (x * x) * ((2.0 * dt / p.tl) / np.maximum(1.0 - s.af, ONE_MINUS_AF_MIN)))
     else:
-        L_eff = np.broadcast_to(L2, s.L_eff.shape).copy()
-    af = _af(p, col, L_eff, Y, S, f_eff)
+        L_eff = np.repeat(Lc[None, :], s.L_eff.shape[0], axis=0)
+    af = _af(k, L_eff, S * Y[k.type], f_eff)
 
-    # -- fascicle mechanics: m dv/dt = F_SE - F_CE, linearly implicit Euler (normalised by F0 per element)
-    f, dfdL, dfdV = _ce(p, Lc, s.V, _active_pcsa(p, col, af))
-    pos = f > 0.0
+    # fascicle mechanics (normalised by F0 and L0): mu dV/dt = F_SE - F_CE, linearly implicit Euler
+    f, dfdl, dfdv = _ce(k, Lc, s.V, k.blocks @ (k.pcsa * af), p.eta)
+    on = f > 0.0  # F_CE >= 0 (VM)
     lp = np.asarray(path_length, float) + np.asarray(path_velocity, float) * dt
-    zt = ((lp - p.l0 * s.L) / p.l0t - _LRT) / _KT
+    zt = (lp - p.l0 * s.L) * k.lt_scale - _LRT / _KT
     spt = np.logaddexp(0.0, zt)
-    resid = _CT * _KT * spt - np.where(pos, f, 0.0)  # F0
-    k = np.maximum(np.where(pos, dfdL, 0.0) / p.l0 + _CT * np.exp(zt - spt) / p.l0t, 0.0)  # F0/m
-    c = np.maximum(np.where(pos, dfdV, 0.0) / p.l0, 0.0)  # F0 s/m
-    v = s.V * p.l0
-    dv = (resid - k * dt * v) * dt / (p.mass / p.f0 + (k * dt + c) * dt)
-    v = v + dv
-    L = s.L + dt * v / p.l0
-    V = v / p.l0
+    resid = (_CT * _KT) * spt - f * on
+    kk = np.maximum(dfdl * on + k.ct_l0_l0t * np.exp(zt - spt), 0.0)  # stiffness of -resid in L [F0/L0]
+    cc = np.maximum(dfdv * on, 0.0)  # damping [F0 s/L0]
+    kdt = kk * dt
+    V = s.V + (resid - kdt * s.V) * dt / (k.mu + (kdt + cc) * dt)
+    L = s.L + dt * V
+    zt1 = (lp - p.l0 * L) * k.lt_scale - _LRT / _KT
+    spt1 = np.logaddexp(0.0, zt1)
+    kt1 = k.ct_l0_l0t * np.exp(zt1 - spt1)
+    stiffer = kt1 > 2.0 * kk
+    if stiffer.any():  # the step ran into the stiff part of the tendon: redo it with the end-point stiffness
+        kdt = np.where(stiffer, kt1, kk) * dt
+        V = s.V + (resid - kdt * s.V) * dt / (k.mu + (kdt + cc) * dt)
+        L = s.L + dt * V
+        spt1 = np.logaddexp(0.0, (lp - p.l0 * L) * k.lt_scale - _LRT / _KT)
     out = (L < L_RANGE[0]) | (L > L_RANGE[1])
     if out.any():  # hard stop at the guard range
-        L = np.clip(L, *L_RANGE)
+        L = np.minimum(np.maximum(L, L_RANGE[0]), L_RANGE[1])
         V = np.where(out, 0.0, V)
-    force = p.f0 * _CT * _KT * np.logaddexp(0.0, ((lp - p.l0 * L) / p.l0t - _LRT) / _KT)
+        spt1 = np.logaddexp(0.0, (lp - p.l0 * L) * k.lt_scale - _LRT / _KT)
+    force = (p.f0 * (_CT * _KT)) * spt1
     return MuscleState(L=L, V=V, f_int=f_int, f_eff=f_eff, S=S, L_eff=L_eff, af=af, Y=Y), force
-
-
