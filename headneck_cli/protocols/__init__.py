@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import datetime as _dt
 import importlib
+import importlib.util
 import json
 import platform
 import time
 from pathlib import Path
 
-AVAILABLE = ("segments", "spine", "coupling", "strength")
+PROTOCOLS = ("segments", "spine", "coupling", "strength")
+AVAILABLE = tuple(n for n in PROTOCOLS if importlib.util.find_spec(f"headneck_cli.protocols.{n}") is not None)
 
 
 def versions() -> dict[str, str]:
@@ -50,7 +52,8 @@ def run_protocols(names, spec_dir=None, out_dir: Path | None = None, echo=print,
 
     for n in names:
         if n not in AVAILABLE:
-            raise HeadneckError(f"unknown protocol {n!r} (available: {', '.join(AVAILABLE)})", field="protocol")
+            why = "not implemented yet" if n in PROTOCOLS else "unknown protocol"
+            raise HeadneckError(f"{why}: {n!r} (available: {', '.join(AVAILABLE)})", field="protocol")
     spec = load_spec(spec_dir)
     corridors = load_all()
     if "strength" in names and not spec.muscles:
