@@ -352,3 +352,24 @@ def test_missing_results_folder_and_listed_file(tmp_path):
     with pytest.raises(HeadneckError) as e:
         load_results(res)
     assert e.value.file == str(res / "strength.json") and e.value.reason == "file not found"
+
+
+def test_reference_matching_for_figures():
+    """Reference points reach the seed-style figures: component from quantity or mode, load = step load."""
+    from headneck_cli.report.figures import _Refs, component_of, load_curve_figures, small_load_figures
+
+    rs = load_results(FIXTURE)
+    seg, spine = rs.protocols["segments"], rs.protocols["spine"]
+    assert [component_of(c) for c in spine.comparisons] == ["FLX", "FLX", "FLX"]  # 'rotation' + mode 'flexion'
+    refs = _Refs(seg)
+    case = next(c for c in seg.cases if c.id == "C5-C6 +FLX 20")
+    assert [p.x for _, p in refs.at(case, "C5-C6", "FLX", 1.8)] == [1.8]
+    assert refs.at(case, "C5-C6", "FLX", 0.9) == []
+    other = next(c for c in seg.cases if c.id == "C3-C4 +FLX 20")
+    assert refs.at(other, "C5-C6", "FLX", 1.8) == []  # tied to another case
+    small = small_load_figures(seg)
+    assert [f["title"].split(", ")[-1] for f in small] == ["rotational loads of 1.8 N m", "translational loads of 20 N",
+                                                           "rotational loads of 1.5 N m"]
+    assert "none available" not in small[0]["caption"] and "none available" in small[1]["caption"]
+    large = load_curve_figures(seg)  # only the cases reaching 20 N m, with the soft ROM range as lines
+    assert len(large) == 1 and "range of motion of that level from a dataset" in large[0]["caption"]

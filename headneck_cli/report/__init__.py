@@ -38,6 +38,26 @@ def _citations(path: Path | None) -> dict[str, str]:
     return {k: (v.get("reference", "") if isinstance(v, dict) else str(v)) for k, v in data.items()}
 
 
+def _kind(p) -> str:
+    """The point's kind as headneck_cli.scoring groups Scores: by which reference fields it has."""
+    if p.ref_sd is not None:
+        return "mean_sd"
+    if p.ref_lower is not None and p.ref_upper is not None:
+        return "corridor" if p.ref_mean is not None else "range"
+    return "relative_tol" if p.within is not None else "relative_reported"
+
+
+def _outside(kinds: dict[str, list], score) -> int | str:
+    """Points outside for one Score row: its kind's group is the one of the same size; 'n/a' if not assessed."""
+    sizes = {k: (len(v), sum(1 for p in v if p.model is not None)) for k, v in kinds.items()}
+    match = [k for k, (n, n_model) in sizes.items() if score.points in (n, n_model)]
+    if len(match) != 1:
+        return "–"
+    if match[0] == "relative_reported":
+        return "n/a"
+    return sum(1 for p in kinds[match[0]] if p.within is False)
+
+
 def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Path | None) -> dict:
     """Everything the template shows, as plain text and numbers (figures excluded)."""
     m = rs.manifest
@@ -54,32 +74,28 @@ def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Pat
         })
     dashboard, deviations, used = [], [], {}
     for name, res in rs.protocols.items():
-        failing: dict[tuple, int] = {}  # (dataset, role, gate) -> points outside
+        groups: dict[tuple, list] = {}  # (dataset, role, gate) -> {kind: [points]}
         for c in res.comparisons:
             used.setdefault(c.dataset, set()).add(name)
             for p in c.points:
+                groups.setdefault((c.dataset, c.role, c.gate), {}).setdefault(_kind(p), []).append(p)
                 if p.within is False:
-                    key = (c.dataset, c.role, c.gate)
-                    failing[key] = failing.get(key, 0) + 1
                     deviations.append({"protocol": name, "dataset": c.dataset, "gate": c.gate, "role": c.role,
                                        "where": " ".join(x for x in (c.level, c.mode, c.quantity) if x),
                                        "case": c.case or "", **describe_point(c, p)})
         scored = set()
         for s in res.scores:
             key = (s.dataset, s.role, s.gate)
-            first_score = key not in scored  # a dataset may have several scores (one per kind): count misses once
             scored.add(key)
             dashboard.append({"protocol": name, "dataset": s.dataset, "role": s.role, "gate": s.gate,
                               "points": s.points, "within": s.within, "score": f"{s.score:.2f}", "method": s.method,
-                              "failing": failing.get(key, 0) if first_score else "″"})
-        for c in res.comparisons:  # compared but not scored: show, so nothing is hidden
-            key = (c.dataset, c.role, c.gate)
+                              "failing": _outside(groups.get(key, {}), s)})
+        for key, kinds in groups.items():  # compared but not scored: show, so nothing is hidden
             if key not in scored:
-                scored.add(key)
-                pts = [p for cc in res.comparisons if (cc.dataset, cc.role, cc.gate) == key for p in cc.points]
-                dashboard.append({"protocol": name, "dataset": c.dataset, "role": c.role, "gate": c.gate,
+                pts = [p for ps in kinds.values() for p in ps]
+                dashboard.append({"protocol": name, "dataset": key[0], "role": key[1], "gate": key[2],
                                   "points": len(pts), "within": sum(1 for p in pts if p.within), "score": "–",
-                                  "method": "not scored", "failing": failing.get(key, 0)})
+                                  "method": "not scored", "failing": sum(1 for p in pts if p.within is False)})
     deviations.sort(key=lambda d: d["gate"] != "hard")  # hard first, stable within
     cites = _citations(citations_file)
     provenance = read_provenance(reference_dir) if reference_dir else []

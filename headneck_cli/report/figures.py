@@ -1,10 +1,13 @@
 """Report figures in the seed's style (Figs 14-23), drawn from results JSON only, returned as PNG data URIs.
 
 matplotlib is used through ``matplotlib.figure.Figure`` (Agg canvas, no pyplot state). Values are SI in the
-results and converted to mm / deg here. How a reference point is drawn next to a case:
-a comparison whose ``case`` is that case's id, whose ``level`` is the level and whose ``quantity`` is one of
-the six components (AS, LS, TNS, LB, FLX, AR) is matched to the step whose load equals the point's ``x``.
-Every comparison, matched or not, is also drawn on its own in :func:`comparison_figures`.
+results and converted to mm / deg here.
+
+How a reference point is drawn next to a case: the comparison's ``level`` equals the level, its displacement
+component (``quantity`` when it is AS..AR, else from ``mode`` for ``rotation``/``displacement`` quantities:
+flexion/extension -> FLX, lateral_bending -> LB, axial_rotation -> AR, ...) equals the component, and its
+point's ``x`` equals the step's load. A comparison whose ``case`` names another case of the protocol is not
+drawn on this one. Every comparison, matched or not, is also drawn on its own in :func:`comparison_figures`.
 """
 
 from __future__ import annotations
@@ -17,10 +20,13 @@ from collections import defaultdict
 from headneck_cli.report.load import COMPONENT_UNIT, display_unit
 from headneck_cli.results import COMPONENTS, Case, Comparison, ProtocolResult
 
-SMALL_MOMENT = 2.0  # N m: cases up to this load are "small-load" (seed: 1.8 and 1.5 N m, Figs 14 and 16)
-SMALL_FORCE = 50.0  # N (seed: 20 N, Fig. 15)
-WIDTH = 7.2  # in, fits A4 with 15 mm margins
+WIDTH = 7.2  # in, fits A4 with 12 mm margins
 DPI = 120
+# Seed §7.1.1 small loads (Figs 14-16): lower segments 1.8 N m and 20 N, upper (C0-C1-C2) 1.5 N m and 20 N.
+SEED_SMALL = {("lower", "moment"): 1.8, ("lower", "force"): 20.0, ("upper", "moment"): 1.5, ("upper", "force"): 20.0}
+# Cases reaching these loads are drawn as load-displacement curves (seed §7.1.2: 20 N m and 500 N, Figs 17-20).
+LARGE = {"moment": 5.0, "force": 100.0}
+UPPER_LEVELS = {"C0-C1", "C1-C2", "C0-C2"}
 ROTATIONS = ("LB", "FLX", "AR")
 MOTION_NAMES = {
     ("AS", 1): "anterior shear", ("AS", -1): "posterior shear", ("LS", 1): "left lateral shear",
@@ -28,9 +34,14 @@ MOTION_NAMES = {
     ("LB", 1): "right lateral bending", ("LB", -1): "left lateral bending", ("FLX", 1): "flexion",
     ("FLX", -1): "extension", ("AR", 1): "left axial rotation", ("AR", -1): "right axial rotation",
 }
+_MODE_AXIS = (("flexion", "FLX"), ("extension", "FLX"), ("lateral_bending", "LB"), ("lateral bending", "LB"),
+              ("axial_rotation", "AR"), ("axial rotation", "AR"), ("anterior_shear", "AS"), ("posterior_shear", "AS"),
+              ("lateral_shear", "LS"), ("tension", "TNS"), ("compression", "TNS"))
 _LEVEL_ORDER = ["C0-C1", "C1-C2", "C0-C2", "C2-C3", "C3-C4", "C4-C5", "C5-C6", "C6-C7", "C7-T1"]
 _MARKERS = ["x", "D", "^", "d", "s", "o", "v", "<", ">", "P"]
 _COLOURS = ["#1f4e79", "#b5651d", "#2e7d32", "#7b1fa2", "#00838f", "#5d4037", "#455a64", "#8d6e00", "#3949ab"]
+_FILLED = {"x": "s", "+": "P"}  # seed Fig. 14: C3-C4 x, its main rotation a solid square
+_SETUP_STYLES = [("black", "-"), ("#777777", "--"), ("#1f4e79", ":"), ("#b5651d", "-.")]
 _REF = "#222222"
 _OUT = "#d62728"
 
@@ -38,22 +49,25 @@ _OUT = "#d62728"
 def _style(level: str) -> dict:
     """Fixed marker/colour per level across all figures (seed: C3-C4 x dashed, C5-C6 diamond solid)."""
     i = _LEVEL_ORDER.index(level) if level in _LEVEL_ORDER else len(_LEVEL_ORDER) + (sum(map(ord, level)) % 5)
-    seed = {"C3-C4": ("x", "--"), "C5-C6": ("D", "-"), "C0-C1": ("^", "--"), "C1-C2": ("d", "-")}
+    seed = {"C3-C4": ("x", "--"), "C5-C6": ("D", "-"), "C0-C1": ("^", "--"), "C1-C2": ("d", "-"), "C0-C2": ("o", ":")}
     marker, ls = seed.get(level, (_MARKERS[i % len(_MARKERS)], "-"))
     return {"marker": marker, "ls": ls, "color": _COLOURS[i % len(_COLOURS)]}
 
 
-_FILLED = {"x": "s", "+": "P"}  # seed: C3-C4 x, its main rotation a solid square
-
-
-def _handle(st: dict):
+def _handle(st: dict, line: bool = False):
     from matplotlib.lines import Line2D
 
+    if line:
+        return Line2D([], [], color=st["color"], ls=st["ls"], lw=1.2)
     return Line2D([], [], marker=st["marker"], color=st["color"], mfc="none", ls="none", ms=6)
 
 
 def _level_key(level: str) -> tuple:
     return (_LEVEL_ORDER.index(level) if level in _LEVEL_ORDER else 99, level)
+
+
+def _axis_key(axis: str) -> int:
+    return COMPONENTS.index(axis) if axis in COMPONENTS else 9
 
 
 def _figure(nplots: int, ncols: int = 3, row_height: float = 2.2):
@@ -68,40 +82,62 @@ def _figure(nplots: int, ncols: int = 3, row_height: float = 2.2):
     return fig, list(axes[:nplots])
 
 
-def _uri(fig) -> str:
+def _out(fig, title: str, caption: str) -> dict:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+    return {"title": title, "caption": caption,
+            "uri": "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")}
 
 
-def _out(fig, title: str, caption: str) -> dict:
-    return {"title": title, "caption": caption, "uri": _uri(fig)}
-
-
-def _small(case: Case) -> bool:
-    limit = SMALL_MOMENT if case.load_kind == "moment" else SMALL_FORCE
-    return bool(case.steps) and max(abs(s.load) for s in case.steps) <= limit + 1e-9
+def _legend(fig, handles, labels, ncol: int = 6):
+    if handles:
+        fig.legend(handles, labels, loc="outside upper center", ncol=min(ncol, len(labels)), fontsize=7,
+                   frameon=False)
 
 
 def _load_unit(kind: str) -> str:
     return "N m" if kind == "moment" else "N"
 
 
-def _ref_index(res: ProtocolResult) -> dict:
-    """(case, level, component) -> [(comparison, point)] for comparisons tied to a case."""
-    idx = defaultdict(list)
-    for c in res.comparisons:
-        if c.case and c.quantity in COMPONENTS:
-            for p in c.points:
-                idx[(c.case, c.level, c.quantity)].append((c, p))
-    return idx
+def _family(case: Case) -> str:
+    levels = {lv for s in case.steps for lv in s.displacements}
+    return "upper" if levels & UPPER_LEVELS else "lower"
 
 
-def _refs_at(idx, case: str, level: str, comp: str, load: float):
-    return [(c, p) for c, p in idx.get((case, level, comp), []) if abs(p.x - load) <= 1e-6 + 1e-3 * abs(load)]
+def component_of(c: Comparison) -> str | None:
+    """The displacement component a comparison is about, or None (ROM, ratio, moment ...: not a displacement)."""
+    if c.quantity in COMPONENTS:
+        return c.quantity
+    if c.quantity in ("rotation", "displacement", "translation"):
+        mode = c.mode.lower()
+        for key, axis in _MODE_AXIS:
+            if mode.startswith(key):
+                return axis
+    return None
 
 
-def _draw_ref(ax, x, c: Comparison, p, factor: float, horizontal: bool = False):
+class _Refs:
+    """Reference points of a protocol by (level, component), for drawing next to the model's cases."""
+
+    def __init__(self, res: ProtocolResult):
+        self.case_ids = {c.id for c in res.cases}
+        self.idx = defaultdict(list)
+        for c in res.comparisons:
+            comp = component_of(c)
+            if comp:
+                self.idx[(c.level, comp)].extend((c, p) for p in c.points)
+
+    def at(self, case: Case, level: str, comp: str, load: float | None = None):
+        out = []
+        for c, p in self.idx.get((level, comp), []):
+            if c.case in self.case_ids and c.case != case.id:
+                continue  # tied to another case (e.g. a like-for-like set-up)
+            if load is None or abs(p.x - load) <= 1e-6 + 1e-3 * abs(load):
+                out.append((c, p))
+        return out
+
+
+def _draw_ref(ax, x, p, factor: float, horizontal: bool = False, colour: str = _REF):
     """Mean ± SD as an error bar, a range as a bar with caps (black, like the seed's experimental data)."""
     mean = None if p.ref_mean is None else p.ref_mean * factor
     sd = None if p.ref_sd is None else p.ref_sd * factor
@@ -110,41 +146,46 @@ def _draw_ref(ax, x, c: Comparison, p, factor: float, horizontal: bool = False):
     if mean is not None:
         kw = {"xerr": sd} if horizontal else {"yerr": sd}
         xy = (mean, x) if horizontal else (x, mean)
-        ax.errorbar(*xy, **kw, fmt="_", color=_REF, capsize=3, lw=1, ms=8, zorder=2)
+        ax.errorbar(*xy, **kw, fmt="_" if not horizontal else "|", color=colour, capsize=3, lw=1, ms=8, zorder=2)
     if lo is not None and hi is not None:
         if horizontal:
-            ax.plot([lo, hi], [x, x], color=_REF, lw=1, marker="|", ms=8, zorder=2)
+            ax.plot([lo, hi], [x, x], color=colour, lw=1, marker="|", ms=8, zorder=2)
         else:
-            ax.plot([x, x], [lo, hi], color=_REF, lw=1, marker="_", ms=8, zorder=2)
+            ax.plot([x, x], [lo, hi], color=colour, lw=1, marker="_", ms=8, zorder=2)
 
 
 def small_load_figures(res: ProtocolResult) -> list[dict]:
-    """Seed Figs 14-16: main and coupled displacements of each small-load case at its largest load."""
-    idx = _ref_index(res)
-    groups: dict = defaultdict(lambda: defaultdict(list))  # (kind, |load|) -> (axis, sign) -> entries
+    """Seed Figs 14-16: main and coupled displacements of each segment case at the seed's small load.
+
+    A case enters with its step at exactly the seed's load for its family (SEED_SMALL); per panel and level
+    the first such case wins (like-for-like set-ups sharing a level are left to the comparison figures).
+    """
+    refs = _Refs(res)
+    groups: dict = defaultdict(lambda: defaultdict(dict))  # (family, kind) -> (axis, sign) -> level -> (case, step)
     for case in res.cases:
-        if not _small(case):
-            continue
-        for sign in (1, -1):
-            same = [s for s in case.steps if s.load * sign > 0]
-            if same:
-                step = max(same, key=lambda s: abs(s.load))
-                for level in sorted(step.displacements, key=_level_key):
-                    groups[(case.load_kind, round(abs(step.load), 3))][(case.load_axis, sign)].append(
-                        (case, level, step))
+        fam = _family(case)
+        target = SEED_SMALL.get((fam, case.load_kind))
+        for step in case.steps:
+            if target and abs(abs(step.load) - target) <= 1e-3 * target:
+                sign = 1 if step.load > 0 else -1
+                for level in step.displacements:
+                    groups[(fam, case.load_kind)][(case.load_axis, sign)].setdefault(level, (case, step))
     figs = []
-    for (kind, mag), panels in sorted(groups.items()):
-        keys = sorted(panels, key=lambda k: (COMPONENTS.index(k[0]) if k[0] in COMPONENTS else 9, -k[1]))
+    order = [("lower", "moment"), ("lower", "force"), ("upper", "moment"), ("upper", "force")]
+    for key in [k for k in order if k in groups]:
+        fam, kind = key
+        panels = groups[key]
+        keys = sorted(panels, key=lambda k: (_axis_key(k[0]), -k[1]))
         fig, axes = _figure(len(keys), ncols=3, row_height=2.3)
-        seen_levels, has_ref = {}, False
-        for ax, key in zip(axes, keys):
-            entries = panels[key]
+        seen, has_ref = {}, False
+        for ax, pk in zip(axes, keys):
             ax2 = ax.twinx()
-            levels = sorted({lv for _, lv, _ in entries}, key=_level_key)
-            for case, level, step in entries:
-                j = levels.index(level)
+            levels = sorted(panels[pk], key=_level_key)
+            for j, level in enumerate(levels):
+                case, step = panels[pk][level]
                 dx = (j - (len(levels) - 1) / 2) * 0.18
                 st = _style(level)
+                seen.setdefault(level, _handle(st))
                 for k, comp in enumerate(COMPONENTS):
                     v = step.displacements[level].get(comp)
                     if v is None:
@@ -155,9 +196,8 @@ def small_load_figures(res: ProtocolResult) -> list[dict]:
                     marker = _FILLED.get(st["marker"], st["marker"]) if main else st["marker"]
                     target.plot(k + dx, v * f, marker, color=st["color"], ms=7 if main else 5,
                                 mfc=st["color"] if main else "none", zorder=3)
-                    seen_levels.setdefault(level, _handle(st))
-                    for c, p in _refs_at(idx, case.id, level, comp, step.load):
-                        _draw_ref(target, k + dx, c, p, f)
+                    for _, p in refs.at(case, level, comp, step.load):
+                        _draw_ref(target, k + dx + 0.07, p, f)
                         has_ref = True
             for a in (ax, ax2):  # symmetric limits put both zeros on one line
                 lim = max([abs(v) for v in a.get_ylim()] + [1e-6]) * 1.1
@@ -169,68 +209,74 @@ def small_load_figures(res: ProtocolResult) -> list[dict]:
             ax.set_xticks(range(6), COMPONENTS, fontsize=7)
             ax.set_ylabel("translation (mm)", fontsize=7)
             ax2.set_ylabel("rotation (deg)", fontsize=7)
-            axis, sign = key
-            ax.set_title(f"{'+' if sign > 0 else '-'}{axis} ({MOTION_NAMES.get(key, axis)}) {mag:g} "
-                         f"{_load_unit(kind)}", fontsize=8)
-        handles = list(seen_levels.values())
-        labels = list(seen_levels)
+            axis, sign = pk
+            ax.set_title(f"{'+' if sign > 0 else '-'}{axis} ({MOTION_NAMES.get(pk, axis)})", fontsize=8)
+        handles, labels = list(seen.values()), list(seen)
         if has_ref:
             from matplotlib.lines import Line2D
 
             handles.append(Line2D([], [], color=_REF, marker="_", ms=8, lw=1))
             labels.append("reference (mean ± SD or range)")
-        fig.legend(handles, labels, loc="outside upper center", ncol=min(6, len(labels)), fontsize=7, frameon=False)
+        _legend(fig, handles, labels)
+        load = f"{SEED_SMALL[key]:g} {_load_unit(kind)}"
         what = "rotational" if kind == "moment" else "translational"
-        figs.append(_out(fig, f"Main and coupled displacements, {what} loads of {mag:g} {_load_unit(kind)}",
-                         "Each panel is one load direction; the six displacement components of the upper vertebra "
-                         "(translations left axis, mm; rotations right axis, deg) at the largest load. The main "
-                         "component has a filled marker (a square for x). Reference data in black where a dataset gives them "
-                         "(seed Figs 14-16)."))
+        seg = "upper cervical segment (C2 fixed)" if fam == "upper" else "lower cervical segments"
+        fig_no = {"lower": "14" if kind == "moment" else "15", "upper": "16"}[fam]
+        figs.append(_out(fig, f"Main and coupled displacements of the {seg}, {what} loads of {load}",
+                         "Each panel is one load direction: the six displacement components of the upper vertebra "
+                         "(translations on the left axis, mm; rotations on the right axis, deg). The main component "
+                         "has a filled marker (a square for x). Reference data in black where a dataset gives them "
+                         f"at this load (seed Fig. {fig_no}{'' if has_ref else '; none available here'})."))
     return figs
 
 
 def load_curve_figures(res: ProtocolResult) -> list[dict]:
     """Seed Figs 17-20: load against main displacement for the large-load cases, with ROM lines."""
-    idx = _ref_index(res)
-    by_kind: dict = defaultdict(lambda: defaultdict(list))
+    refs = _Refs(res)
+    groups: dict = defaultdict(lambda: defaultdict(list))  # (family, kind) -> axis -> cases
     for case in res.cases:
-        if case.steps and not _small(case):
-            by_kind[case.load_kind][case.load_axis].append(case)
+        if case.steps and max(abs(s.load) for s in case.steps) >= LARGE[case.load_kind] - 1e-9:
+            groups[(_family(case), case.load_kind)][case.load_axis].append(case)
     figs = []
-    for kind in sorted(by_kind):
-        axes_keys = sorted(by_kind[kind], key=lambda a: COMPONENTS.index(a) if a in COMPONENTS else 9)
+    order = [("lower", "moment"), ("lower", "force"), ("upper", "moment"), ("upper", "force")]
+    for key in [k for k in order if k in groups]:
+        fam, kind = key
+        axes_keys = sorted(groups[key], key=_axis_key)
         fig, axes = _figure(len(axes_keys), ncols=3, row_height=2.3)
-        handles = {}
+        handles, rom = {}, False
         for ax, axis in zip(axes, axes_keys):
             unit, f = display_unit(COMPONENT_UNIT.get(axis, "1"))
-            for case in by_kind[kind][axis]:
+            for case in groups[key][axis]:
                 levels = sorted({lv for s in case.steps for lv in s.displacements}, key=_level_key)
                 for level in levels:
                     pts = sorted((s.load, s.displacements[level][axis]) for s in case.steps
                                  if axis in s.displacements.get(level, {}))
                     st = _style(level)
-                    h = ax.plot([v * f for _, v in pts], [ld for ld, _ in pts], ls=st["ls"], color=st["color"],
-                                lw=1.2)[0]
-                    handles.setdefault(level, h)
-                    for c, p in idx.get((case.id, level, axis), []):
+                    ax.plot([v * f for _, v in pts], [ld for ld, _ in pts], ls=st["ls"], color=st["color"], lw=1.2)
+                    handles.setdefault(level, _handle(st, line=True))
+                    for _, p in refs.at(case, level, axis):
                         if p.ref_lower is not None and p.ref_upper is not None and p.ref_mean is None:
                             for v in (p.ref_lower, p.ref_upper):
                                 ax.axvline(v * f, color=st["color"], ls=":", lw=1)
+                            rom = True
                         elif p.ref_mean is not None:
-                            _draw_ref(ax, p.x, c, p, f, horizontal=True)
+                            _draw_ref(ax, p.x, p, f, horizontal=True)
             ax.axhline(0, color="#999", lw=0.5)
             ax.axvline(0, color="#999", lw=0.5)
             ax.set_xlabel(f"{axis} ({unit})", fontsize=7)
             ax.set_ylabel(f"{kind} ({_load_unit(kind)})", fontsize=7)
-            ax.set_title(f"{axis}: {MOTION_NAMES.get((axis, 1), axis)} (+) / {MOTION_NAMES.get((axis, -1), '')} (-)",
-                         fontsize=8)
+            ax.set_title(f"{axis}: + {MOTION_NAMES.get((axis, 1), axis)}", fontsize=8)
             ax.tick_params(labelsize=7)
-        fig.legend(list(handles.values()), list(handles), loc="outside upper center", ncol=min(6, len(handles)), fontsize=7,
-                   frameon=False)
+        _legend(fig, list(handles.values()), list(handles))
         what = "rotational" if kind == "moment" else "translational"
-        figs.append(_out(fig, f"Load-displacement curves, large {what} loads",
-                         "Applied load against the main displacement of each level. Dotted vertical lines: the "
-                         "range of motion of that level where a dataset gives one (seed Figs 17-20)."))
+        seg = "upper cervical segment" if fam == "upper" else "lower cervical segments"
+        fig_no = {("lower", "moment"): 17, ("lower", "force"): 18, ("upper", "moment"): 19, ("upper", "force"): 20}[key]
+        figs.append(_out(fig, f"Load-displacement curves of the {seg}, large {what} loads",
+                         "Applied load against the main displacement of each level, both directions. "
+                         + ("Dotted vertical lines: the range of motion of that level from a dataset. " if rom else
+                            "No range-of-motion limits to draw here (ROM totals, where a dataset gives them, are "
+                            "compared in the dataset figures below). ")
+                         + f"(seed Fig. {fig_no})"))
     return figs
 
 
@@ -257,25 +303,36 @@ def _curve_overlays(ax, cmps: list[Comparison], colours: dict, y_factor: float):
                 ax.plot(x, p.model * y_factor, "x", color=_OUT, ms=7, mew=1.5, zorder=5)
 
 
+def _short(text: str, n: int = 70) -> str:
+    return text if len(text) <= n else text[: n - 1] + "…"
+
+
 def spine_figures(res: ProtocolResult) -> list[dict]:
-    """Seed Fig. 21: per-level moment-rotation curves of the whole spine with the reference corridors."""
+    """Seed Fig. 21: per-level moment-rotation curves of the whole spine, one line per set-up, with corridors."""
     by_axis: dict = defaultdict(list)
     for case in res.cases:
         by_axis[case.load_axis].append(case)
-    datasets = sorted({c.dataset for c in res.comparisons})
+    datasets = sorted({c.dataset for c in res.comparisons if component_of(c)})
     colours = {d: _COLOURS[(i + 3) % len(_COLOURS)] for i, d in enumerate(datasets)}
     figs = []
-    for axis, cases in sorted(by_axis.items(), key=lambda kv: COMPONENTS.index(kv[0]) if kv[0] in COMPONENTS else 9):
-        ids = {c.id for c in cases}
+    first = ("FLX", "LB", "AR")  # seed Fig. 21 is flexion-extension
+    for axis, cases in sorted(by_axis.items(), key=lambda kv: (first.index(kv[0]) if kv[0] in first else 3,
+                                                                _axis_key(kv[0]))):
+        setups = list(dict.fromkeys(c.setup for c in cases))
         levels = sorted({lv for c in cases for s in c.steps for lv in s.displacements}, key=_level_key)
         unit, f = display_unit(COMPONENT_UNIT.get(axis, "1"))
         kind = cases[0].load_kind
         fig, axes = _figure(len(levels), ncols=3, row_height=2.1)
+        used = set()
         for ax, level in zip(axes, levels):
-            pts = sorted({(s.load, s.displacements[level][axis]) for c in cases for s in c.steps
-                          if axis in s.displacements.get(level, {})})
-            ax.plot([p[0] for p in pts], [p[1] * f for p in pts], color="black", lw=1.4, label="model")
-            cmps = [c for c in res.comparisons if c.level == level and (c.case in ids or c.quantity == axis)]
+            for i, setup in enumerate(setups):
+                colour, ls = _SETUP_STYLES[i % len(_SETUP_STYLES)]
+                pts = sorted({(s.load, s.displacements[level][axis]) for c in cases if c.setup == setup
+                              for s in c.steps if axis in s.displacements.get(level, {})})
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] * f for p in pts], color=colour, ls=ls, lw=1.4)
+            cmps = [c for c in res.comparisons if c.level == level and component_of(c) == axis]
+            used |= {c.dataset for c in cmps}
             _curve_overlays(ax, cmps, colours, f)
             ax.axhline(0, color="#999", lw=0.5)
             ax.axvline(0, color="#999", lw=0.5)
@@ -286,53 +343,70 @@ def spine_figures(res: ProtocolResult) -> list[dict]:
         from matplotlib.lines import Line2D
         from matplotlib.patches import Patch
 
-        handles = [Line2D([], [], color="black", lw=1.4)]
-        labels = ["model"]
-        for d in datasets:
+        handles, labels = [], []
+        for i, setup in enumerate(setups):
+            colour, ls = _SETUP_STYLES[i % len(_SETUP_STYLES)]
+            handles.append(Line2D([], [], color=colour, ls=ls, lw=1.4))
+            labels.append("model: " + _short(setup))
+        for d in sorted(used):
             handles.append(Patch(color=colours[d], alpha=0.5))
             labels.append(f"{d} (mean dashed, corridor shaded)")
-        handles.append(Line2D([], [], color=_OUT, marker="x", ls="none"))
-        labels.append("model point outside")
-        fig.legend(handles, labels, loc="outside upper center", ncol=min(2, len(labels)), fontsize=7, frameon=False)
-        figs.append(_out(fig, f"Whole spine, per-level {axis} rotation under a pure moment",
-                         f"Rotation of each level ({unit}) against the moment applied at T1, positive = "
-                         f"{MOTION_NAMES.get((axis, 1), axis)}; reference corridors and means of each dataset at "
-                         "that level, model points outside a corridor marked x (seed Fig. 21)."))
+        if used:
+            handles.append(Line2D([], [], color=_OUT, marker="x", ls="none"))
+            labels.append("model point outside")
+        _legend(fig, handles, labels, ncol=2)
+        figs.append(_out(fig, f"Per-level {axis} rotation under a pure moment",
+                         f"Rotation of each level ({unit}) against the applied moment, positive = "
+                         f"{MOTION_NAMES.get((axis, 1), axis)}; one line per set-up; reference means and corridors "
+                         "of each dataset at that level, model points outside marked x (seed Fig. 21)."))
     return figs
 
 
 def coupling_figures(res: ProtocolResult) -> list[dict]:
-    """Seed Fig. 22: main (filled triangle) and coupled (open) rotations of each level at the largest load."""
-    idx = _ref_index(res)
-    figs = []
-    cases = [c for c in res.cases if c.steps]
-    if not cases:
-        return figs
-    fig, axes = _figure(len(cases), ncols=2, row_height=2.6)
-    for ax, case in zip(axes, cases):
-        step = max(case.steps, key=lambda s: abs(s.load))
-        levels = sorted(step.displacements, key=_level_key)
-        _, f = display_unit("rad")
+    """Seed Fig. 22: main (filled) and coupled (open) rotations per level at the largest load of each group.
+
+    Cases are grouped by load axis and largest load; a coupled component is drawn when it reaches 5 % of the
+    main rotation somewhere in the panel.
+    """
+    refs = _Refs(res)
+    groups: dict = defaultdict(dict)  # (axis, |load|) -> level -> (case, step)
+    for case in res.cases:
+        if case.steps:
+            step = max(case.steps, key=lambda s: abs(s.load))
+            for level in step.displacements:
+                groups[(case.load_axis, round(abs(step.load), 3))].setdefault(level, (case, step))
+    if not groups:
+        return []
+    keys = sorted(groups, key=lambda k: (k[1], _axis_key(k[0])))
+    fig, axes = _figure(len(keys), ncols=2, row_height=2.5)
+    _, f = display_unit("rad")
+    for ax, key in zip(axes, keys):
+        axis, load = key
+        levels = sorted(groups[key], key=_level_key)
+        vals = {comp: [groups[key][lv][1].displacements[lv].get(comp, 0.0) for lv in levels] for comp in ROTATIONS}
+        main_max = max([abs(v) for v in vals.get(axis, [0.0])] + [1e-12])
         for k, comp in enumerate(ROTATIONS):
-            vals = [step.displacements[lv].get(comp, 0.0) for lv in levels]
-            main = comp == case.load_axis
-            if not main and max(abs(v) for v in vals) < 1e-9:
+            main = comp == axis
+            if not main and max(abs(v) for v in vals[comp]) < 0.05 * main_max:
                 continue
-            ax.plot(range(len(levels)), [v * f for v in vals], "^", ms=7 if main else 6,
-                    color=_COLOURS[k], mfc=_COLOURS[k] if main else "none", label=("" if main else "coupled ") + comp)
+            ax.plot(range(len(levels)), [v * f for v in vals[comp]], "^", ms=7 if main else 6, color=_COLOURS[k],
+                    mfc=_COLOURS[k] if main else "none", label=comp if main else f"coupled {comp}")
             for i, lv in enumerate(levels):
-                for c, p in _refs_at(idx, case.id, lv, comp, step.load):
-                    _draw_ref(ax, i + 0.12, c, p, f)
+                case, step = groups[key][lv]
+                for _, p in refs.at(case, lv, comp, step.load):
+                    _draw_ref(ax, i + 0.15, p, f)
         ax.axhline(0, color="#999", lw=0.5)
-        ax.set_xticks(range(len(levels)), levels, fontsize=7, rotation=30)
+        ax.set_xlim(-0.6, len(levels) - 0.4)
+        ax.set_xticks(range(len(levels)), levels, fontsize=7, rotation=30 if len(levels) > 4 else 0)
         ax.set_ylabel("rotation (deg)", fontsize=7)
-        ax.set_title(f"{case.id}: {step.load:g} {_load_unit(case.load_kind)} {case.load_axis}", fontsize=8)
+        kind = groups[key][levels[0]][0].load_kind
+        ax.set_title(f"{axis} {load:g} {_load_unit(kind)}: {_short(groups[key][levels[0]][0].setup, 45)}", fontsize=7)
         ax.tick_params(labelsize=7)
-        ax.legend(fontsize=7, frameon=False)
-    figs.append(_out(fig, "Coupled rotations per level",
-                     "Main rotation (filled) and coupled rotations (open) of every level at the largest load of "
-                     "each coupling case; reference means ± SD in black where a dataset gives them (seed Fig. 22)."))
-    return figs
+        ax.legend(fontsize=6, frameon=False)
+    return [_out(fig, "Coupled rotations per level",
+                 "Main rotation (filled triangle) and coupled rotations (open, shown when they reach 5 % of the main "
+                 "one) of every level at the largest load of each case; reference means ± SD in black where a "
+                 "dataset gives them (seed Fig. 22).")]
 
 
 def strength_figures(res) -> list[dict]:
@@ -359,7 +433,7 @@ def strength_figures(res) -> list[dict]:
                  f"{getattr(res, 'specific_tension_N_per_cm2', float('nan')):g} N/cm² (seed Fig. 23).")]
 
 
-def _point_panel(ax, cmps: list[Comparison], colour: str):
+def _point_panel(ax, cmps: list[Comparison]):
     """Single-point comparisons of one unit side by side: model (black dot) against reference (mean ± SD / range)."""
     yu, yf = display_unit(cmps[0].y_unit)
     labels = []
@@ -368,61 +442,60 @@ def _point_panel(ax, cmps: list[Comparison], colour: str):
         if p.model is not None:
             ax.plot(i, p.model * yf, "x" if p.within is False else "o", color=_OUT if p.within is False else "black",
                     ms=6, mew=1.5, zorder=4)
-        _draw_ref(ax, i + 0.12, c, p, yf)
+        _draw_ref(ax, i + 0.15, p, yf)
         xu, xf = display_unit(c.x_unit)
         at = p.label or (f"{p.x * xf:g} {xu}" if xu not in ("1", "") else f"{p.x:g}")
-        labels.append(f"{c.level} {c.mode}\n{c.quantity} @ {at}")
+        labels.append(f"{c.level} {c.mode.replace('_', ' ')}\n@ {at}")
     ax.axhline(0, color="#999", lw=0.5)
     ax.set_xlim(-0.6, len(cmps) - 0.4)
-    ax.set_xticks(range(len(cmps)), labels, fontsize=6, rotation=25 if len(cmps) > 3 else 0, ha="right"
-                  if len(cmps) > 3 else "center")
-    ax.set_ylabel(yu if yu not in ("1", "") else "value", fontsize=7)
+    rot = len(cmps) > 4
+    ax.set_xticks(range(len(cmps)), labels, fontsize=6, rotation=30 if rot else 0, ha="right" if rot else "center")
+    ax.set_ylabel(f"{cmps[0].quantity} ({yu})" if yu not in ("1", "") else cmps[0].quantity, fontsize=7)
     ax.tick_params(labelsize=7)
 
 
-def comparison_figures(res: ProtocolResult, per_figure: int = 12) -> list[dict]:
-    """Every comparison of the protocol, model against reference, one figure per dataset (split when large).
+def comparison_figures(res: ProtocolResult, per_figure: int = 12, per_panel: int = 10) -> list[dict]:
+    """Every comparison of the protocol, model against reference, per dataset (and role/gate).
 
-    Curves (several points) get a panel each; single-point comparisons share one panel per unit.
+    Curves (several points) get a panel each, up to ``per_figure`` a figure; single-point comparisons share
+    panels of up to ``per_panel`` points per quantity and unit, in a figure of their own.
     """
     by_ds: dict = defaultdict(list)
     for c in res.comparisons:
-        by_ds[c.dataset].append(c)
+        by_ds[(c.dataset, c.role, c.gate)].append(c)
     figs = []
-    for ds, cmps in by_ds.items():
+    for (ds, role, gate), cmps in by_ds.items():
+        curves = [c for c in cmps if len(c.points) > 1]
         singles: dict = defaultdict(list)
-        curves = []
         for c in cmps:
             if len(c.points) == 1:
-                singles[display_unit(c.y_unit)[0]].append(c)
-            else:
-                curves.append(c)
-        panels = [("curve", c) for c in curves] + [("points", g) for g in singles.values()]
-        c0 = cmps[0]
-        for start in range(0, len(panels), per_figure):
-            chunk = panels[start:start + per_figure]
-            only_points = all(kind == "points" for kind, _ in chunk)
-            fig, axes = _figure(len(chunk), ncols=1 if only_points else 3, row_height=2.4 if only_points else 2.1)
-            for ax, (kind, c) in zip(axes, chunk):
-                if kind == "points":
-                    _point_panel(ax, c, "#1f77b4")
+                singles[(c.quantity, display_unit(c.y_unit)[0])].append(c)
+        chunks = [curves[i:i + per_figure] for i in range(0, len(curves), per_figure)]
+        point_panels = [g[i:i + per_panel] for g in singles.values() for i in range(0, len(g), per_panel)]
+        chunks += [point_panels[i:i + 4] for i in range(0, len(point_panels), 4)]
+        for n, chunk in enumerate(chunks):
+            points = isinstance(chunk[0], list)
+            fig, axes = _figure(len(chunk), ncols=1 if points else 3, row_height=2.5 if points else 2.1)
+            for ax, item in zip(axes, chunk):
+                if points:
+                    _point_panel(ax, item)
                     continue
+                c = item
                 xu, xf = display_unit(c.x_unit)
                 yu, yf = display_unit(c.y_unit)
                 pts = sorted(c.points, key=lambda p: p.x)
                 mod = [(p.x * xf, p.model * yf) for p in pts if p.model is not None]
-                ax.plot([m[0] for m in mod], [m[1] for m in mod], "o-", color="black", ms=3.5, lw=1.2)
+                ax.plot([m[0] for m in mod], [m[1] for m in mod], "o-", color="black", ms=3, lw=1.2)
                 _curve_overlays(ax, [c], {ds: "#1f77b4"}, yf)
-                if any(p.label for p in pts):
+                if xu in ("1", "") and any(p.label for p in pts):
                     ax.set_xticks([p.x * xf for p in pts], [p.label or "" for p in pts], fontsize=6, rotation=20)
                 ax.set_xlabel(f"{c.x_label} ({xu})" if xu not in ("1", "") else c.x_label, fontsize=7)
                 ax.set_ylabel(f"{c.quantity} ({yu})" if yu not in ("1", "") else c.quantity, fontsize=7)
-                ax.set_title(f"{c.level} · {c.mode}", fontsize=8)
+                ax.set_title(f"{c.level} · {c.mode.replace('_', ' ')}", fontsize=8)
                 ax.tick_params(labelsize=7)
-            n = math.ceil(len(panels) / per_figure)
-            part = f" ({start // per_figure + 1}/{n})" if n > 1 else ""
-            figs.append(_out(fig, f"{ds}: model against reference{part}",
-                             f"Dataset {ds} ({c0.role}, {c0.gate} gate). Model in black (x in red: outside the "
+            part = f" ({n + 1}/{len(chunks)})" if len(chunks) > 1 else ""
+            figs.append(_out(fig, f"{ds} ({role}, {gate}): model against reference{part}",
+                             f"Dataset {ds}, {role} data, {gate} gate. Model in black (a red x: outside the "
                              "reference); reference mean dashed or as a bar, ± SD as error bars, corridor or range "
                              "shaded or as a capped bar."))
     return figs
@@ -439,5 +512,5 @@ def protocol_figures(name: str, res: ProtocolResult) -> list[dict]:
     elif name == "strength":
         figs = strength_figures(res)
     else:
-        figs = small_load_figures(res) + load_curve_figures(res)
+        figs = []
     return figs + comparison_figures(res)
