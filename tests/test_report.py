@@ -373,3 +373,17 @@ def test_reference_matching_for_figures():
     assert "none available" not in small[0]["caption"] and "none available" in small[1]["caption"]
     large = load_curve_figures(seg)  # only the cases reaching 20 N m, with the soft ROM range as lines
     assert len(large) == 1 and "range of motion of that level from a dataset" in large[0]["caption"]
+
+
+def test_unconverged_steps_listed(tmp_path, report):
+    assert "Every load step converged." in report["html"].read_text(encoding="utf-8")
+    res = tmp_path / "results"
+    res.mkdir()
+    data = json.loads((FIXTURE / "coupling.json").read_text())
+    step = data["cases"][0]["steps"][1]
+    step["solver"].update(converged=False, residual=0.25)
+    (res / "coupling.json").write_text(json.dumps(data))
+    html = render_report(res, tmp_path / "out", pdf=False, reference_dir=tmp_path / "none")["html"].read_text()
+    dev = html[html.index('id="deviations"'):html.index('id="provenance"')]
+    assert "Every load step converged." not in dev
+    assert re.search(r"<td>AR 5 N m at C0</td><td class=\"n\">1 of 2</td><td>5 N m</td><td class=\"n\">0.25</td>", dev)

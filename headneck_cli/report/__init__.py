@@ -62,11 +62,20 @@ def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Pat
     """Everything the template shows, as plain text and numbers (figures excluded)."""
     m = rs.manifest
     first = next(iter(rs.protocols.values()))
-    runs = []
+    runs, unconverged = [], []
     for name, res in rs.protocols.items():
         wall = m.protocols[name].wall_seconds if m and name in m.protocols else None
         steps = [st for c in res.cases for st in c.steps]
         not_conv = [cs.case for cs in res.solver if not cs.converged]
+        for c in res.cases:
+            bad = [st for st in c.steps if not st.solver.converged]
+            if bad or c.id in not_conv:
+                unit = "N m" if c.load_kind == "moment" else "N"
+                unconverged.append({
+                    "protocol": name, "case": c.id, "n": len(bad), "of": len(c.steps),
+                    "loads": ", ".join(fmt(st.load) for st in bad) + (f" {unit}" if bad else ""),
+                    "residual": fmt(max((st.solver.residual for st in bad), default=None)),
+                })
         runs.append({
             "name": name, "file": rs.files[name].name, "wall": fmt(wall) if wall is not None else "–",
             "cases": len(res.cases), "steps": len(steps), "not_converged": not_conv,
@@ -116,6 +125,7 @@ def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Pat
         "runs": runs,
         "dashboard": dashboard,
         "deviations": deviations,
+        "unconverged": unconverged,
         "n_hard_dev": sum(1 for d in deviations if d["gate"] == "hard"),
         "provenance": provenance,
         "missing_provenance": missing,
