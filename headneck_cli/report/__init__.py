@@ -90,7 +90,7 @@ def build_context(rs: ResultSet, reference_dir: Path | None, citations_file: Pat
                 groups.setdefault((c.dataset, c.role, c.gate), {}).setdefault(_kind(p), []).append(p)
                 if p.within is False:
                     deviations.append({"protocol": name, "dataset": c.dataset, "gate": c.gate, "role": c.role,
-                                       "where": " ".join(x for x in (c.level, c.mode, c.quantity) if x),
+                                       "where": " ".join(x for x in (c.level, c.mode, c.quantity) if x).replace("_", " "),
                                        "case": c.case or "", **describe_point(c, p)})
         scored = set()
         for s in res.scores:
