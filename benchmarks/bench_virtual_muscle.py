@@ -56,7 +56,7 @@ def main() -> None:
     assert np.all(np.isfinite(force))
     med = statistics.median(times[100:]) * 1e6
     units = int((p.n_slow + p.n_fast).sum())
-    print(f"virtual muscle step: {args.n} elements, {units} motor units, padded {p.unit_pcsa.shape[1]} columns")
+    print(f"virtual muscle step: {args.n} elements, {units} motor units, padded to {p.unit_pcsa.shape[0]} unit rows")
     print(f"median {med:.1f} us per update (p10 {np.percentile(times[100:], 10)*1e6:.1f}, "
           f"p90 {np.percentile(times[100:], 90)*1e6:.1f}); target <= 150 us")
 

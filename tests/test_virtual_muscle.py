@@ -167,6 +167,26 @@ def test_step_converges_with_dt():
     assert err < 0.01
 
 
+def test_no_overshoot_with_a_short_stiff_tendon_at_coarse_dt():
+    """L0 10.6 cm on a 6.5 mm tendon (tendon stiffness ~450 F0/L0), path oscillating 0.2 L0 at 2 Hz, active from
+    50 ms: dt = 1 ms must track dt = 0.1 ms (a single linearised step from a slack tendon used to overshoot to 19 F0)."""
+    p = vm.make_params(0.95e-4, 0.106, 0.0065, 1.26, 0.37, 2, 4)
+    lp0 = p.l0 + p.l0t
+    out = {}
+    for dt in (1e-4, 1e-3):
+        s = vm.initial_state(p, lp0, 0.0)
+        f = []
+        for i in range(int(round(0.6 / dt))):
+            t = i * dt
+            w = 2 * np.pi * 2.0
+            s, fi = vm.step(p, s, lp0 + 0.2 * p.l0 * np.sin(w * t), 0.2 * p.l0 * w * np.cos(w * t),
+                            vm.activation_at(t, 1.0, 0.05), dt)
+            f.append(fi[0] / p.f0[0])
+        out[dt] = np.array(f)
+    assert out[1e-3].max() < out[1e-4].max() + 0.05
+    assert np.abs(out[1e-3] - out[1e-4][9::10]).max() < 0.1
+
+
 def test_initial_state_is_an_equilibrium():
     p = vm.make_params([1e-4, 2e-4, 0.5e-4], [0.05, 0.08, 0.03], [0.03, 0.01, 0.06], [1.2, 1.4, 1.1],
                        [0.37, 0.77, 0.23], [2, 4, 2], [4, 2, 4])
@@ -248,6 +268,22 @@ def test_no_nan_for_random_reachable_inputs(use_leff):
                 assert np.all(np.isfinite(vm.force_velocity(v, L, t)))
             assert np.all(np.isfinite(vm.activation_frequency(2.0, L, t, S=1.76)))
         assert np.all(np.isfinite(vm.tendon_force(np.array([-10.0, 0.0, 1.0, 5.0, 100.0]))))
+
+
+@pytest.mark.parametrize("t", TYPES)
+def test_force_velocity_bounded_on_the_guarded_range(t):
+    """Shortening FV stays in [0, 1] for every L in L_RANGE: the guard removes the fast curve's pole at L < 0.512 L0
+    (denominator V_max + (c_v0 + c_v1 L) V = 0 inside [V_max, 0]); the kernel gives the same values."""
+    L, V = np.meshgrid(np.linspace(*vm.L_RANGE, 141), np.linspace(C[t]["vmax"].value, 0.0, 201))
+    L, V = L.ravel(), V.ravel()
+    fv = vm.force_velocity(V, L, t)
+    assert np.all((fv >= 0.0) & (fv <= 1.0))
+    p = vm.make_params(np.full(L.size, 1e-4), 0.05, 0.03, 1.3, 1.0 if t == "slow" else 0.0, 2, 2)
+    A = np.zeros((2, L.size))
+    A[TYPES.index(t)] = 1.0
+    f, _, _ = vm._ce(p.k, L, V, A, 0.0)
+    fv_kernel = (f - vm.passive_pe1(L, 1.3) - vm.passive_pe2(L)) / vm.force_length(L, t)
+    np.testing.assert_allclose(fv_kernel, fv, rtol=1e-9, atol=1e-9)
 
 
 def test_vectorised_equals_element_by_element():

@@ -220,6 +220,8 @@ L_RANGE: tuple[float, float] = (0.4, 1.8)
 NF_MIN = 0.1
 ONE_MINUS_AF_MIN = 1e-3
 FV_DEN_MARGIN = 0.1
+NEWTON_MAX = 8  # Newton iterations on the tendon in `step`
+NEWTON_TOL = 1e-8  # [L0] on the fascicle length change of an element's last iteration
 
 
 def _type_row(name: str) -> Arr:
@@ -507,10 +509,13 @@ def _ce(k: _Kernel, Lc: Arr, V: Arr, A: Arr, eta: float) -> tuple[Arr, Arr, Arr]
     den = n0 + d1 * vc  # d0 = n0 in both branches
     fv = num / den
     dfv_dv = n0 * (n1 - d1) / (den * den)
-    e2 = np.exp(_K2 * Lc - _K2 * _LR2)
-    comp = e2 > 1.0  # PE2 active below Lr2
-    pe2 = (_C2 * e2 - _C2) * comp
-    dpe2 = (_C2 * _K2) * e2 * comp
+    if Lc.min() < _LR2:  # PE2 acts below Lr2 only
+        e2 = np.exp(_K2 * Lc - _K2 * _LR2)
+        comp = e2 > 1.0
+        pe2 = (_C2 * e2 - _C2) * comp
+        dpe2 = (_C2 * _K2) * e2 * comp
+    else:
+        pe2 = dpe2 = 0.0
     z = Lc * k.z_scale - _LR1 / _K1
     sp = np.logaddexp(0.0, z)
     act = A * (fl * fv + pe2)
@@ -637,31 +642,38 @@ def step(
         L_eff = np.repeat(Lc[None, :], s.L_eff.shape[0], axis=0)
     af = _af(k, L_eff, S * Y[k.type], f_eff)
 
-    # fascicle mechanics (normalised by F0 and L0): mu dV/dt = F_SE - F_CE, linearly implicit Euler
+    # fascicle mechanics (normalised by F0 and L0): mu dV/dt = F_SE - F_CE, backward Euler with F_CE linearised
+    # about the start of the step and F_SE (the stiff, strongly curved tendon) kept exact, solved by Newton.
     f, dfdl, dfdv = _ce(k, Lc, s.V, k.blocks @ (k.pcsa * af), p.eta)
     on = f > 0.0  # F_CE >= 0 (VM)
+    f = f * on
+    kce = np.maximum(dfdl * on, 0.0) * dt  # CE stiffness x dt [F0 s/L0]; a negative slope is left explicit
+    cc = np.maximum(dfdv * on, 0.0)  # CE damping [F0 s/L0]
     lp = np.asarray(path_length, float) + np.asarray(path_velocity, float) * dt
+    m_dt = k.mu / dt
     zt = (lp - p.l0 * s.L) * k.lt_scale - _LRT / _KT
     spt = np.logaddexp(0.0, zt)
-    resid = (_CT * _KT) * spt - f * on
-    kk = np.maximum(dfdl * on + k.ct_l0_l0t * np.exp(zt - spt), 0.0)  # stiffness of -resid in L [F0/L0]
-    cc = np.maximum(dfdv * on, 0.0)  # damping [F0 s/L0]
-    kdt = kk * dt
-    V = s.V + (resid - kdt * s.V) * dt / (k.mu + (kdt + cc) * dt)
-    L = s.L + dt * V
-    zt1 = (lp - p.l0 * L) * k.lt_scale - _LRT / _KT
-    spt1 = np.logaddexp(0.0, zt1)
-    kt1 = k.ct_l0_l0t * np.exp(zt1 - spt1)
-    stiffer = kt1 > 2.0 * kk
-    if stiffer.any():  # the step ran into the stiff part of the tendon: redo it with the end-point stiffness
-        kdt = np.where(stiffer, kt1, kk) * dt
-        V = s.V + (resid - kdt * s.V) * dt / (k.mu + (kdt + cc) * dt)
+    kt = k.ct_l0_l0t * np.exp(zt - spt) * dt
+    # first iterate: everything linearised (linearly implicit Euler)
+    V = s.V + ((_CT * _KT) * spt - f - (kce + kt) * s.V) / (m_dt + kce + kt + cc)
+    # g(V') = mu (V' - V)/dt + F_CE,lin(V') - F_SE(L + dt V') is concave and increasing in V': Newton converges
+    # monotonically once an iterate is on the over-stretched side, which the first Newton step ensures.
+    # An element stops iterating once its own update is below NEWTON_TOL, so results do not depend on the batch.
+    done = np.zeros(p.n, dtype=bool)
+    for _ in range(NEWTON_MAX):
         L = s.L + dt * V
-        spt1 = np.logaddexp(0.0, (lp - p.l0 * L) * k.lt_scale - _LRT / _KT)
+        zt = (lp - p.l0 * L) * k.lt_scale - _LRT / _KT
+        spt = np.logaddexp(0.0, zt)
+        g = (m_dt + cc) * (V - s.V) + f + kce * V - (_CT * _KT) * spt
+        dV = np.where(done, 0.0, g / (m_dt + cc + kce + k.ct_l0_l0t * np.exp(zt - spt) * dt))
+        V = V - dV
+        done |= np.abs(dV) * dt < NEWTON_TOL
+        if done.all():
+            break
+    L = s.L + dt * V
     out = (L < L_RANGE[0]) | (L > L_RANGE[1])
     if out.any():  # hard stop at the guard range
         L = np.minimum(np.maximum(L, L_RANGE[0]), L_RANGE[1])
         V = np.where(out, 0.0, V)
-        spt1 = np.logaddexp(0.0, (lp - p.l0 * L) * k.lt_scale - _LRT / _KT)
-    force = (p.f0 * (_CT * _KT)) * spt1
+    force = (p.f0 * (_CT * _KT)) * np.logaddexp(0.0, (lp - p.l0 * L) * k.lt_scale - _LRT / _KT)
     return MuscleState(L=L, V=V, f_int=f_int, f_eff=f_eff, S=S, L_eff=L_eff, af=af, Y=Y), force
