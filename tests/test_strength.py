@@ -1,0 +1,81 @@
+"""Isometric strength protocol (seed 7.5): moment resolution about T1, symmetry, specific-tension scaling."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from headneck_cli.protocols.strength import capacities, group_moments, muscle_wrench_about_t1
+from headneck_cli.specs.loader import load_spec
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return load_spec()
+
+
+@pytest.fixture(scope="module")
+def result(spec):
+    return group_moments(spec, 50.0)
+
+
+def test_jacobian_moment_equals_geometric_sum_of_muscle_pulls(result):
+    gm, tension, _, c = result
+    from headneck_cli.forces import PassiveForces
+
+    d = mujoco.MjData(c.model)
+    mujoco.mj_fwdPosition(c.model, d)
+    via_jacobian = muscle_wrench_about_t1(c, d, PassiveForces(c), tension)
+    geometric = np.zeros(3)
+    t1 = c.body_id["T1"]
+    for k, m in enumerate(c.muscles):
+        sites = [mujoco.mj_name2id(c.model, mujoco.mjtObj.mjOBJ_SITE, f"mus_{m.name}_{j}") for j in range(len(m.path))]
+        pos = [d.site_xpos[s] for s in sites]
+        bodies = [c.model.site_bodyid[s] for s in sites]
+        for a, b in ((0, 1), (len(sites) - 1, len(sites) - 2)):  # a segment from a T1 site to a free body pulls it toward T1
+            if bodies[a] == t1 and bodies[b] != t1:
+                u = (pos[a] - pos[b]) / np.linalg.norm(pos[a] - pos[b])
+                geometric += np.cross(pos[b], tension[k] * u)
+    assert np.allclose(via_jacobian, geometric, rtol=1e-10, atol=1e-9)
+
+
+def test_left_right_moments_are_mirror_images(result):
+    gm = result[0]
+    for (g, side), m in gm.items():
+        if side == "L":
+            r = gm[(g, "R")]
+            assert np.allclose(m * [-1, 1, -1], r, atol=1e-9), g
+
+
+def test_moments_scale_linearly_with_specific_tension(spec, result):
+    m50, _, _ = capacities(result[0])
+    m31, _, _ = capacities(group_moments(spec, 31.8)[0])
+    for k in m50:
+        assert m31[k] == pytest.approx(m50[k] * 31.8 / 50.0, rel=1e-6)
+
+
+def test_extensors_extend_and_flexors_flex(spec, result):
+    gm = result[0]
+    roles = {g.name: g.role for g in spec.muscle_groups}
+    both = {g: gm[(g, "L")] + gm[(g, "R")] for g in roles}
+    assert both["semispinalis_capitis"][1] < 0 < both["sternomastoid"][1]  # -y extension, +y flexion
+    ext = sum(both[g][1] for g, r in roles.items() if r == "extensor")
+    flex = sum(both[g][1] for g, r in roles.items() if r == "flexor")
+    assert ext < 0 < flex
+
+
+def test_shares_sum_to_one_and_totals_positive(result):
+    moments, shares, _ = capacities(result[0])
+    assert set(moments) == {"extension", "flexion", "axial_rotation", "lateral_bending"}
+    for d, s in shares.items():
+        assert moments[d] > 0
+        assert sum(s.values()) == pytest.approx(1.0)
+
+
+def test_cli_rejects_bad_specific_tension(tmp_path):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "headneck_cli", "validate", "strength", "--specific-tension", "-5",
+                          "--out", str(tmp_path / "o")], capture_output=True, text=True)
+    assert out.returncode == 2 and "specific-tension" in out.stderr and "Traceback" not in out.stderr
+    assert not (tmp_path / "o" / "strength.json").exists()
