@@ -358,3 +358,25 @@ def test_every_constant_names_its_source():
         for name, c in table.items():
             assert c.src in ("seed", "vm_ref") and len(c.where) > 5 and c.confidence in ("high", "medium", "low"), name
     assert set(vm.FIBRE_TYPES["slow"]) == set(vm.FIBRE_TYPES["fast"])
+
+
+def test_params_from_the_default_spec():
+    """The default spec's muscles convert to MuscleParams (units to SI, group composition, Table 5 unit counts)."""
+    import yaml
+
+    from headneck_cli import paths
+
+    raw = yaml.safe_load((paths.DEFAULT_SPEC_DIR / "muscles.yaml").read_text())
+    spec = vm.MuscleSpec(groups=raw["groups"], elements=raw["elements"])
+    n = len(spec.elements)
+    p = vm.params_from_spec(spec.groups, spec.elements, np.full(n, 0.03))
+    assert p.n == n == 138
+    e0 = spec.elements[0]
+    g0 = next(g for g in spec.groups if g.name == e0.group)
+    assert p.n_slow[0] == g0.motor_units_slow and p.n_fast[0] == g0.motor_units_fast
+    assert np.all((p.lmax >= 1.1 - 1e-9) & (p.lmax <= 1.42 + 1e-9))
+    assert np.all((p.slow_fraction > 0) & (p.slow_fraction < 1))
+    np.testing.assert_allclose(p.unit_pcsa.sum(axis=0), 1.0, rtol=1e-12)
+    s = vm.initial_state(p, p.l0 + p.l0t, 0.0)
+    s, f = vm.step(p, s, p.l0 + p.l0t, 0.0, 1.0, 1e-4)
+    assert np.all(np.isfinite(f))

@@ -57,9 +57,11 @@ class MuscleSpec(Strict):
 # * activation states (f_int, f_eff, S, Y, L_eff): exact solutions of their ODEs with coefficients (Tf, targets, L, V,
 #   Af) frozen over the step -> unconditionally stable, no overshoot;
 # * fascicle mechanics: VM's lumped fascicle-end mass (half the muscle mass) between tendon and CE (vm_ref 4),
-#   integrated by linearly implicit (Rosenbrock-)Euler: one Newton step of backward Euler with the analytic stiffness
-#   and damping of F_SE - F_CE (FV's length dependence left out of the Jacobian). Stable at any dt tried
-#   (10 us .. 2 ms); first order: dt = 1 ms is within 1 % F0 of dt = 0.1 ms (tests). Use dt <= 1 ms.
+#   integrated by backward Euler with F_CE linearised about the start of the step (analytic stiffness and damping;
+#   FV's length dependence left out) and the tendon F_SE kept exact, solved per element by Newton (usually 2
+#   iterations). Stable at every dt tried (1 us .. 10 ms, path oscillating at 2-12 Hz); first order: an activation
+#   step at dt = 1 ms is within 1 % F0 of dt = 0.1 ms (tests). The mass-tendon oscillator (~0.5 kHz when the tendon
+#   carries ~F0) is not resolved at dt >= 0.1 ms and is damped by the scheme. Use dt <= 1 ms.
 #
 # Guards (a NaN in MuJoCo ctrl silently resets the simulation):
 # * L used in every curve is clipped to L_RANGE = [0.4, 1.8] L0, the state L too (then V = 0 at the stop);
@@ -221,7 +223,7 @@ NF_MIN = 0.1
 ONE_MINUS_AF_MIN = 1e-3
 FV_DEN_MARGIN = 0.1
 NEWTON_MAX = 8  # Newton iterations on the tendon in `step`
-NEWTON_TOL = 1e-8  # [L0] on the fascicle length change of an element's last iteration
+NEWTON_TOL = 1e-6  # [L0] on an element's last Newton update (quadratic convergence: the error left is far smaller)
 
 
 def _type_row(name: str) -> Arr:
@@ -424,6 +426,31 @@ def make_params(
     )
 
 
+def params_from_spec(
+    groups: list[MuscleGroup], elements: list[MuscleElement], l0t_m: ArrayLike, **options: float | bool
+) -> MuscleParams:
+    """MuscleParams for spec elements: PCSA, L0 and L_max ratio from each element, fibre composition and motor-unit
+    counts from its group (seed Table 5); L0T [m] per element from the build (seed 6.3: 1.05 x (neutral path - L0)).
+    ``options`` go to :func:`make_params` (specific_tension_pa, eta, tl_s, ur, use_leff)."""
+    from headneck_cli.specs.fields import si
+
+    by_name = {g.name: g for g in groups}
+    rows = []
+    for i, e in enumerate(elements):
+        g = by_name.get(e.group)
+        if g is None:
+            raise HeadneckError(f"unknown muscle group {e.group!r}", field=f"elements[{i}].group")
+        try:
+            rows.append((si(e.pcsa, "area"), si(e.optimal_fascicle_length, "length"), si(e.lmax_ratio, "dimensionless"),
+                         si(g.slow_fraction, "dimensionless"), g.motor_units_slow, g.motor_units_fast))
+        except (ValueError, TypeError) as exc:
+            raise HeadneckError(str(exc), field=f"elements[{i}] ({e.name})") from None
+    if not rows:
+        raise HeadneckError("no muscle elements", field="elements")
+    cols = list(zip(*rows))
+    return make_params(cols[0], cols[1], l0t_m, cols[2], cols[3], cols[4], cols[5], **options)  # type: ignore[arg-type]
+
+
 # ---- curves (normalised; public for tests and plots; the kernel below re-implements them with derivatives) --------
 
 
@@ -613,8 +640,8 @@ def step(
 ) -> tuple[MuscleState, Arr]:
     """Advance the state by dt [s], given the musculotendon path length [m] and velocity [m/s] at the start of the
     step and the activation 0-1 per element. Returns the new state and the tendon force [N] at the end of the step
-    (path length extrapolated by path_velocity x dt). Scheme: exact activation updates, linearly implicit Euler for
-    the fascicle mass (block comment above); stable for any dt, first order, use dt <= 1 ms."""
+    (path length extrapolated by path_velocity x dt). Scheme: exact activation updates, backward Euler for the
+    fascicle mass with the tendon solved by Newton (block comment above); first order, use dt <= 1 ms."""
     p, s, k = params, state, params.k
     if not dt > 0:
         raise HeadneckError(f"must be > 0; got {dt!r}", field="dt")
