@@ -151,6 +151,21 @@ def validate_all(spec: Optional[Path] = SpecOpt, out: Optional[Path] = OutOpt):
     _run_protocols(list(AVAILABLE), spec, out, manifest=True)
 
 
+@app.command("simulate")
+@guarded
+def simulate_cmd(duration: float = typer.Option(0.3, "--duration", help="simulated time, s"),
+                 activate: list[str] = typer.Option([], "--activate", help="GROUP=LEVEL[@DELAY_S], repeatable; 'all=1' for every group"),
+                 gravity: bool = typer.Option(True, "--gravity/--no-gravity"),
+                 specific_tension: float = typer.Option(50.0, "--specific-tension", help="N/cm^2"),
+                 spec: Optional[Path] = SpecOpt, out: Optional[Path] = OutOpt):
+    """Dynamic run (T1 fixed) with muscle groups activated after an onset delay (seed 6.4); writes simulate.json."""
+    from headneck_cli.simulate import simulate
+
+    info = simulate(spec, _out_dir(out) / "simulate.json", duration, activate, gravity, specific_tension)
+    typer.echo(f"wrote {info['file']}: head dx {info['head_dx_mm']:.2f} mm, dz {info['head_dz_mm']:.2f} mm, "
+               f"FLX {info['head_FLX_deg']:.2f} deg at the end")
+
+
 # ------------------------------------------------------------------------------------------ report/check
 @app.command("report")
 @guarded

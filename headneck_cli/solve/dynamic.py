@@ -11,6 +11,8 @@ from headneck_cli.forces import PassiveForces
 
 
 class Simulation:
+    """Dynamic run of a compiled model; optional `muscles` (headneck_cli.muscles.MuscleSystem) add active tension."""
+
     def __init__(self, c: Compiled, dynamic_stiffness: bool = True):
         import mujoco
 
@@ -20,11 +22,15 @@ class Simulation:
         self.forces = PassiveForces(c)
         self.dynamic = dynamic_stiffness
         self.external = np.zeros(c.model.nv)
+        self.muscles = None
 
     def step(self, n: int = 1, muscle_force: np.ndarray | None = None) -> None:
         m, d, mj = self.c.model, self.data, self.mj
         for _ in range(n):
             mj.mj_step1(m, d)
+            if self.muscles is not None:
+                tid = self.c.muscle_tendon
+                muscle_force = self.muscles.update(d.time, d.ten_length[tid], d.ten_velocity[tid], m.opt.timestep)
             q = self.forces(d, dynamic=self.dynamic, with_rates=True, muscle_force=muscle_force)
             if not np.all(np.isfinite(q)):
                 raise HeadneckError(f"non-finite soft-tissue force at t = {d.time:.4f} s", field="state")
