@@ -236,7 +236,7 @@ def _random_state(p: vm.MuscleParams, rng: np.random.Generator) -> vm.MuscleStat
     S = rng.uniform(0.96, 1.76, (u, n))
     L_eff = rng.uniform(0.5, 1.6, (u, n))
     Y = np.vstack([rng.uniform(0.65, 1.0, n), np.ones(n)])
-    af = vm._af(p.k, L_eff, S * Y[p.k.type], f_eff)
+    af = vm._af(p.kernel, L_eff, S * Y[p.kernel.type], f_eff)
     return vm.MuscleState(L=L, V=V, f_int=f_int, f_eff=f_eff, S=S, L_eff=L_eff, af=af, Y=Y)
 
 
@@ -281,7 +281,7 @@ def test_force_velocity_bounded_on_the_guarded_range(t):
     p = vm.make_params(np.full(L.size, 1e-4), 0.05, 0.03, 1.3, 1.0 if t == "slow" else 0.0, 2, 2)
     A = np.zeros((2, L.size))
     A[TYPES.index(t)] = 1.0
-    f, _, _ = vm._ce(p.k, L, V, A, 0.0)
+    f, _, _ = vm._ce(p.kernel, L, V, A, 0.0)
     fv_kernel = (f - vm.passive_pe1(L, 1.3) - vm.passive_pe2(L)) / vm.force_length(L, t)
     np.testing.assert_allclose(fv_kernel, fv, rtol=1e-9, atol=1e-9)
 
@@ -316,12 +316,12 @@ def test_implicit_step_jacobian_matches_finite_differences():
     L = np.where(np.abs(L - vm.GENERIC["lr2"].value) < 0.01, 0.75, L)
     h = 1e-6
     zero = np.zeros(p.n)
-    _, dl, _ = vm._ce(p.k, L, zero, A, p.eta)
-    fd = (vm._ce(p.k, L + h, zero, A, p.eta)[0] - vm._ce(p.k, L - h, zero, A, p.eta)[0]) / (2 * h)
+    _, dl, _ = vm._ce(p.kernel, L, zero, A, p.eta)
+    fd = (vm._ce(p.kernel, L + h, zero, A, p.eta)[0] - vm._ce(p.kernel, L - h, zero, A, p.eta)[0]) / (2 * h)
     np.testing.assert_allclose(dl, fd, rtol=1e-5, atol=1e-6)
     V = rng.choice([-1, 1], p.n) * rng.uniform(0.05, 5.0, p.n)
-    _, _, dv = vm._ce(p.k, L, V, A, p.eta)
-    fd = (vm._ce(p.k, L, V + h, A, p.eta)[0] - vm._ce(p.k, L, V - h, A, p.eta)[0]) / (2 * h)
+    _, _, dv = vm._ce(p.kernel, L, V, A, p.eta)
+    fd = (vm._ce(p.kernel, L, V + h, A, p.eta)[0] - vm._ce(p.kernel, L, V - h, A, p.eta)[0]) / (2 * h)
     np.testing.assert_allclose(dv, fd, rtol=1e-5, atol=1e-6)
 
 
@@ -331,7 +331,7 @@ def test_kernel_agrees_with_public_curves():
     L, V = rng.uniform(0.5, 1.6, p.n), rng.uniform(-9, 9, p.n)
     A = np.zeros((2, p.n))
     A[0] = 0.4
-    f, _, _ = vm._ce(p.k, L, V, A, p.eta)
+    f, _, _ = vm._ce(p.kernel, L, V, A, p.eta)
     ref = vm.passive_pe1(L, p.lmax, V, p.eta) + 0.4 * (vm.force_length(L, "slow") * vm.force_velocity(V, L, "slow")
                                                         + vm.passive_pe2(L))
     np.testing.assert_allclose(f, ref, rtol=1e-12, atol=1e-12)

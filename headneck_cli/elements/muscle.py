@@ -277,7 +277,6 @@ class _Kernel:
     cy: tuple[float, float]
     neg_inv_vy: tuple[float, float]
     ty: tuple[float, float]
-    inv_l0: Arr
     z_scale: Arr  # 1 / (Lmax k1)
     c1_inv_lmax: Arr
     lt_scale: Arr  # 1 / (L0T kT)
@@ -306,7 +305,7 @@ class MuscleParams:
     eta: float  # F0/(L0/s)
     tl: float  # L0^2 s
     use_leff: bool  # True: VM 3.1.5 L_eff state; False: VM 4.0 (L_eff = L)
-    k: _Kernel = field(repr=False)
+    kernel: _Kernel = field(repr=False)  # pre-broadcast constants of the vectorised kernel
 
     @property
     def n(self) -> int:
@@ -416,13 +415,13 @@ def make_params(
         cv1=per_type(t["cv1"]), av0=per_type(t["av0"]), av1=per_type(t["av1"]), av2=per_type(t["av2"]),
         bv=per_type(t["bv"]), yield_types=tuple(int(i) for i in np.flatnonzero(t["cy"] > 0)),
         cy=tuple(t["cy"]), neg_inv_vy=tuple(-1.0 / t["vy"]), ty=tuple(t["ty"]),
-        inv_l0=1.0 / l0, z_scale=1.0 / (lmax * _K1), c1_inv_lmax=_C1 / lmax, lt_scale=1.0 / (l0t * _KT),
+        z_scale=1.0 / (lmax * _K1), c1_inv_lmax=_C1 / lmax, lt_scale=1.0 / (l0t * _KT),
         ct_l0_l0t=_CT * l0 / l0t, mu=mass * l0 / f0,
     )
     return MuscleParams(
         f0=f0, l0=l0, l0t=l0t, lmax=lmax, mass=mass, slow_fraction=fs, n_slow=ns, n_fast=nfst,
         unit_pcsa=upcsa, unit_threshold=th, n_rows_slow=ws, eta=float(eta), tl=float(tl_s),
-        use_leff=bool(use_leff), k=kern,
+        use_leff=bool(use_leff), kernel=kern,
     )
 
 
@@ -575,7 +574,7 @@ def _activation(p: MuscleParams, activation: ArrayLike) -> Arr:
 def _steady(p: MuscleParams, a: Arr, L: Arr) -> tuple[Arr, Arr, Arr, Arr, Arr]:
     """Steady activation states at constant U and fascicle length L, V = 0: f_int = f_eff = f_env, S = a_s(f_env),
     Y = 1, L_eff = L. Returns f_env, S, Y, L_eff, Af."""
-    k = p.k
+    k = p.kernel
     fenv = _fenv(k, a)
     S = np.where(fenv >= _G["sag_fenv"], k.as2, k.as1)
     Y = np.ones((2, p.n))
@@ -596,7 +595,7 @@ def isometric_force(params: MuscleParams, fascicle_length: ArrayLike, activation
     p = params
     Lc = np.clip(np.broadcast_to(np.asarray(fascicle_length, float), (p.n,)), *L_RANGE)
     *_, af = _steady(p, _activation(p, activation), Lc)
-    f, _, _ = _ce(p.k, Lc, np.zeros(p.n), p.k.blocks @ (p.k.pcsa * af), p.eta)
+    f, _, _ = _ce(p.kernel, Lc, np.zeros(p.n), p.kernel.blocks @ (p.kernel.pcsa * af), p.eta)
     return p.f0 * np.maximum(f, 0.0)
 
 
@@ -611,7 +610,7 @@ def initial_state(params: MuscleParams, path_length: ArrayLike, activation: Arra
 
     def resid(L: Arr) -> Arr:
         *_, af = _steady(p, a, L)
-        f, _, _ = _ce(p.k, L, zeros, p.k.blocks @ (p.k.pcsa * af), p.eta)
+        f, _, _ = _ce(p.kernel, L, zeros, p.kernel.blocks @ (p.kernel.pcsa * af), p.eta)
         return tendon_force((lp - p.l0 * L) / p.l0t) - np.maximum(f, 0.0)
 
     lo, hi = np.full(p.n, L_RANGE[0]), np.full(p.n, L_RANGE[1])
@@ -642,7 +641,7 @@ def step(
     step and the activation 0-1 per element. Returns the new state and the tendon force [N] at the end of the step
     (path length extrapolated by path_velocity x dt). Scheme: exact activation updates, backward Euler for the
     fascicle mass with the tendon solved by Newton (block comment above); first order, use dt <= 1 ms."""
-    p, s, k = params, state, params.k
+    p, s, k = params, state, params.kernel
     if not dt > 0:
         raise HeadneckError(f"must be > 0; got {dt!r}", field="dt")
     a = np.minimum(np.maximum(activation, 0.0), 1.0)  # scalar or (N,)
