@@ -79,3 +79,18 @@ def test_cli_rejects_bad_specific_tension(tmp_path):
                           "--out", str(tmp_path / "o")], capture_output=True, text=True)
     assert out.returncode == 2 and "specific-tension" in out.stderr and "Traceback" not in out.stderr
     assert not (tmp_path / "o" / "strength.json").exists()
+
+
+def test_integrating_the_muscle_states_reaches_the_steady_isometric_force(result):
+    """The protocol uses the exact steady state; stepping Virtual Muscle from rest at the fixed path gives it too."""
+    from headneck_cli.elements.muscle import initial_state, musculotendon_force, step
+
+    _, tension, params, c = result
+    d = mujoco.MjData(c.model)
+    mujoco.mj_fwdPosition(c.model, d)
+    length = d.ten_length[c.muscle_tendon].copy()
+    state = initial_state(params, length, activation=0.0)
+    for _ in range(1500):  # 1.5 s at 1 ms
+        state, f = step(params, state, length, np.zeros_like(length), 1.0, 1e-3)
+    assert np.allclose(f, tension, rtol=2e-3, atol=1e-3)
+    assert np.allclose(musculotendon_force(params, initial_state(params, length, 1.0), length), tension)
