@@ -105,3 +105,7 @@ mortensen2018:
   url: "https://doi.org/10.1371/journal.pone.0199912"
   licence: "OpenSim model copy in github.com/mjhmilla/kinematicPassengerModel (MIT); numbers used as facts with attribution"
   note: "HYOID model files at commits 5096f5537c26 (scaled copy, un-scaled by the sources team) and 1c9e37c0943c (reference copy); ../shared/sources/anatomy/hyoid_*.csv."
+
+vm_ref:
+  reference: "headneck sources team (2026) Virtual Muscle (Brown, Cheng & Loeb; VM 3.1.5) reference: equations, slow/fast constants with their sources, recruitment and frequency scheme, muscle-tendon dynamics (../shared/sources/virtual_muscle_reference.md). Primary works: Brown I.E., Loeb G.E. (2000) in Biomechanics and Neural Control of Posture and Movement, Springer; Cheng E.J., Brown I.E., Loeb G.E. (2000) Virtual Muscle: a computational approach to understanding the effects of muscle properties on motor control. J Neurosci Methods 101:117-130."
+  note: "The primary papers were not accessible to the sources team; constants not printed in the seed's Table 3 come from the implementations the reference lists (each constant in headneck_cli/elements/muscle.py names its basis)."
