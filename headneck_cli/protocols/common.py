@@ -30,7 +30,8 @@ class Setup:
     load_sign: float = 1.0  # -1 when the load acts on the lower end (skull-fixed spine)
 
     def compile(self, spec: ModelSpec) -> Compiled:
-        return build(spec, bodies=self.bodies, fixed=self.fixed, gravity=self.gravity)
+        """The ligamentous set-up: no muscle tendons (they carry no force here and dominate MuJoCo's cost)."""
+        return build(spec, bodies=self.bodies, fixed=self.fixed, gravity=self.gravity, include_muscles=False)
 
 
 def level_name(upper: str, lower: str) -> str:

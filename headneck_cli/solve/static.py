@@ -1,12 +1,21 @@
 """Quasi-static equilibrium (DESIGN.md section 4).
 
 Residual R(q) = qfrc_inverse(q; qvel = qacc = 0) - Q_soft(q) - Q_load(q): MuJoCo's inverse dynamics (gravity,
-contacts, gravity compensation) minus our disc/ligament/muscle forces minus the applied load. Unknowns are the
-velocity-space increments dq from a reference posture (qpos = integratePos(q_ref, dq)), scaled to mm and 0.01 rad;
-the residual is weighted by the same scales so it is the gradient of the potential energy in the scaled unknowns.
-Solved by damped Newton on the energy (Levenberg-Marquardt form) with a symmetric finite-difference stiffness
-refreshed when progress stalls and Broyden updates in between; loads are applied in increments with warm starts.
-Converged when max |R| <= tol (N or N m).
+soft contacts, gravity compensation) minus the disc/ligament (and muscle) forces minus the applied load, in N and
+N m per degree of freedom. Converged when max |R| <= tol.
+
+Stiffness K = dR/dq, rebuilt at every accepted iterate from
+* discs, ligaments, gravity and the load: forward differences of `BatchedForces`, which evaluates all nv perturbed
+  postures in one vectorised numpy call (the same laws as `headneck_cli.forces.PassiveForces`, checked in the tests);
+* contacts: J^T diag(-df/dr) J from MuJoCo's constraint data. At qvel = qacc = 0 the soft-contact force of inverse
+  dynamics is f(r) = -D K imp r (r = penetration - margin, D = imp / ((1 - imp) diagA), MuJoCo's solref/solimp
+  model), differentiated in r with diagA held fixed (the small geometric term f dJ/dq is left out).
+The step is a trust-region Newton step on the potential energy in unknowns scaled to 1 mm and 0.01 rad: the
+Newton step when the stiffness is positive definite and the step fits the region, otherwise the exact
+trust-region step from the eigen-decomposition (More-Sorensen). Steps are accepted on the energy change estimated
+by the trapezoidal rule 0.5 (R + R_new) . dq, so neutral zones (slack ligaments, touching contacts: zero
+stiffness) are crossed instead of stalling. Loads are applied along a path with warm starts; a failed increment
+is halved (continuation) before it is given up.
 """
 
 from __future__ import annotations
@@ -18,6 +27,8 @@ import numpy as np
 from headneck_cli.build import Compiled
 from headneck_cli.forces import PassiveForces
 from headneck_cli.results import SolverInfo
+
+METHOD = "trust_region_newton_energy"
 
 
 @dataclass
@@ -33,6 +44,272 @@ class Load:
         return Load(self.body, self.force * s, self.torque * s, self.point_local)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+
+
+def _rot(axis: int, angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]
+    r = np.eye(3)
+    r[i, i] = r[j, j] = c
+    r[i, j], r[j, i] = -s, s
+    return r
+
+
+class _Tables:
+    """Many piecewise-linear tables at once, evaluated like `elements.disc.interp_linear_extrap`: constant below
+    the first point (np.interp), linear with the last segment's slope beyond the last. Column j of x uses table
+    which[j]."""
+
+    def __init__(self, tables: list[tuple[np.ndarray, np.ndarray]]):
+        xs = [np.asarray(t[0], dtype=float) for t in tables]
+        fs = [np.asarray(t[1], dtype=float) for t in tables]
+        n = np.array([len(x) for x in xs])
+        self.lo = np.concatenate([[0], np.cumsum(n)[:-1]]).astype(int)
+        self.hi = self.lo + n
+        self.big = 4.0 * (max(float(np.abs(x).max()) for x in xs) + 10.0)  # separates the tables for searchsorted
+        self.x, self.f = np.concatenate(xs), np.concatenate(fs)
+        self.key = np.concatenate([x + i * self.big for i, x in enumerate(xs)])
+        self.slope = np.concatenate([np.append(np.diff(f) / np.diff(x), 0.0) for x, f in zip(xs, fs)])
+
+    def __call__(self, x: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Values and slopes."""
+        lo, hi = self.lo[which], self.hi[which]
+        xq = np.maximum(x, self.x[lo])
+        k = np.searchsorted(self.key, xq + self.big * which, side="right") - 1
+        k = np.clip(k, lo, hi - 2)
+        return self.f[k] + self.slope[k] * (xq - self.x[k]), np.where(x < self.x[lo], 0.0, self.slope[k])
+
+
+class BatchedForces:
+    """Static soft-tissue forces (discs and ligaments, no rates, static stiffness: `PassiveForces(data)`), gravity
+    and an applied load for a batch of postures in one vectorised call.
+
+    Postures are body poses P (B, nbody, 3) and R (B, nbody, 3, 3) (MuJoCo's xpos, xmat); returns generalised
+    forces (B, nv) in MuJoCo's free-joint convention (world force; torque in the body frame)."""
+
+    def __init__(self, c: Compiled):
+        import mujoco
+
+        m = c.model
+        self.nv = m.nv
+        adr = np.full(m.nbody, -1, dtype=int)
+        for j in range(m.njnt):
+            if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+                adr[m.jnt_bodyid[j]] = m.jnt_dofadr[j]
+        self.adr = adr
+        self.free = np.flatnonzero(adr >= 0)
+        self.qidx = (adr[self.free][:, None] + np.arange(6)).ravel()  # (nfree*6,) dof of [F, T_local] per body
+        ends: list[int] = []
+
+        # discs: ends [upper..., lower...], force at the upper disc centre
+        self.nd = len(c.discs)
+        if self.nd:
+            law = c.disc_law
+            self.du, self.dl = np.asarray(c.disc_upper), np.asarray(c.disc_lower)
+            self.pos_u, self.rot_u = np.asarray(c.disc_pos_u), np.asarray(c.disc_rot_u)
+            self.pos_l, self.rot_l = np.asarray(c.disc_pos_l), np.asarray(c.disc_rot_l)
+            self.k = [law.k_ant, law.k_post, law.k_lat, law.k_ten, law.k_comp, law.k_lb, law.k_ar]
+            self.flex, self.ext = _Tables(law.flex), _Tables(law.ext)
+            self.didx = np.arange(self.nd)
+            ends += list(self.du) + list(self.dl)
+
+        # ligaments: straight segments between consecutive sites, ends [segment starts..., segment ends...]
+        self.nl = len(c.ligaments)
+        if self.nl:
+            sa_b, sa_p, sb_b, sb_p, seg_lig = [], [], [], [], []
+            for j, lg in enumerate(c.ligaments):
+                sid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"lig_{lg.name}_{k}") for k in range(len(lg.path))]
+                for s0, s1 in zip(sid[:-1], sid[1:]):
+                    sa_b.append(m.site_bodyid[s0]); sa_p.append(m.site_pos[s0].copy())
+                    sb_b.append(m.site_bodyid[s1]); sb_p.append(m.site_pos[s1].copy())
+                    seg_lig.append(j)
+            self.sa_b, self.sb_b = np.array(sa_b), np.array(sb_b)
+            self.sa_p, self.sb_p = np.array(sa_p), np.array(sb_p)
+            self.seg_lig = np.array(seg_lig)
+            self.seg_to_lig = np.zeros((len(seg_lig), self.nl))
+            self.seg_to_lig[np.arange(len(seg_lig)), self.seg_lig] = 1.0
+            self.rest = c.lig_law.rest_length.copy()
+            self.lig_tables = _Tables(c.lig_law.curves)
+            self.lig_curve = c.lig_law.curve_index.copy()
+            ends += list(self.sa_b) + list(self.sb_b)
+
+        self.end_body = np.array(ends, dtype=int)
+        self.incidence = np.zeros((m.nbody, len(ends)))
+        self.incidence[self.end_body, np.arange(len(ends))] = 1.0
+
+        # gravity on the free bodies (gravcomp removes it), at the centre of mass
+        fb = self.free
+        self.weight = (m.body_mass[fb] * (1.0 - m.body_gravcomp[fb]))[:, None] * np.asarray(m.opt.gravity)[None]
+        self.com = m.body_ipos[fb].copy()
+        self.body_id = c.body_id
+
+    # ------------------------------------------------------------------------------------- coordinates, laws
+    def coordinates(self, P: np.ndarray, R: np.ndarray) -> dict:
+        """Element coordinates and the geometry the force mapping needs (smooth functions of the poses)."""
+        out = {}
+        if self.nd:
+            rl = R[:, self.dl] @ self.rot_l
+            ru = R[:, self.du] @ self.rot_u
+            pl = P[:, self.dl] + np.einsum("bnij,nj->bni", R[:, self.dl], self.pos_l)
+            pu = P[:, self.du] + np.einsum("bnij,nj->bni", R[:, self.du], self.pos_u)
+            t = np.einsum("bnji,bnj->bni", rl, pu - pl)
+            rel = np.swapaxes(rl, -1, -2) @ ru
+            a = np.arctan2(rel[..., 0, 2], rel[..., 2, 2])  # intrinsic Y-X'-Z'' (elements.disc.cardan_yxz)
+            b = np.arcsin(np.clip(-rel[..., 1, 2], -1.0, 1.0))
+            cz = np.arctan2(rel[..., 1, 0], rel[..., 1, 1])
+            out.update(rl=rl, pu=pu, disc=np.concatenate([t, np.stack([a, b, cz], axis=-1)], axis=-1))
+        if self.nl:
+            pa = P[:, self.sa_b] + np.einsum("bnij,nj->bni", R[:, self.sa_b], self.sa_p)
+            pb = P[:, self.sb_b] + np.einsum("bnij,nj->bni", R[:, self.sb_b], self.sb_p)
+            v = pb - pa
+            ls = np.sqrt(np.sum(v * v, axis=-1))
+            out.update(pa=pa, pb=pb, v=v, ls=ls, length=ls @ self.seg_to_lig)
+        return out
+
+    def laws(self, x: dict, tangent: bool = False):
+        """Disc generalised forces (n,6) on (t, Cardan angles) and ligament tensions (n,) of the coordinates in
+        `x` (batch row 0 only when `tangent`), and with `tangent` their derivatives (diagonal: (nd,6), (nl,))."""
+        disc = lig = None
+        k_disc = k_lig = None
+        if self.nd:
+            th = x["disc"][:1] if tangent else x["disc"]
+            k_ant, k_post, k_lat, k_ten, k_comp, k_lb, k_ar = self.k
+            kx = np.where(th[..., 0] >= 0, k_ant, k_post)
+            kz = np.where(th[..., 2] >= 0, k_ten, k_comp)
+            a = th[..., 3]
+            aa = np.abs(a)
+            pos = a >= 0
+            vf, sf = self.flex(aa, self.didx)
+            ve, se = self.ext(aa, self.didx)
+            m_fe = np.sign(a) * np.where(pos, vf, ve)
+            disc = -np.stack([kx * th[..., 0], k_lat * th[..., 1], kz * th[..., 2], m_fe, k_lb * th[..., 4],
+                              k_ar * th[..., 5]], axis=-1)
+            if tangent:
+                k_disc = -np.stack([kx, np.broadcast_to(k_lat, kx.shape), kz, np.where(pos, sf, se),
+                                    np.broadcast_to(k_lb, kx.shape), np.broadcast_to(k_ar, kx.shape)], axis=-1)[0]
+        if self.nl:
+            d = (x["length"][:1] if tangent else x["length"]) - self.rest
+            val, slope = self.lig_tables(d, self.lig_curve)
+            taut = (d > 0) & (val > 0)
+            lig = np.where(taut, val, 0.0)
+            if tangent:
+                k_lig = np.where(taut, slope, 0.0)[0]
+        return disc, lig, k_disc, k_lig
+
+    def mapping(self, P: np.ndarray, R: np.ndarray, x: dict, disc, lig) -> np.ndarray:
+        """Generalised forces (B, nv) of disc forces `disc` (B or 1, nd, 6) and ligament tensions (B or 1, nl)."""
+        nb = P.shape[0]
+        forces, torques, points = [], [], []
+        if self.nd:
+            rl, th = x["rl"], x["disc"]
+            a, b = th[..., 3], th[..., 4]
+            ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+            ex, ey, ez = rl[..., :, 0], rl[..., :, 1], rl[..., :, 2]
+            e1 = ey  # Cardan axes in the world (elements.disc.cardan_axes); moment M = E^-T tau
+            e2 = ca[..., None] * ex - sa[..., None] * ez
+            e3 = (sa * cb)[..., None] * ex - sb[..., None] * ey + (ca * cb)[..., None] * ez
+            c23, c31, c12 = _cross(e2, e3), _cross(e3, e1), _cross(e1, e2)
+            det = np.sum(e1 * c23, axis=-1)
+            mom = (disc[..., 3, None] * c23 + disc[..., 4, None] * c31 + disc[..., 5, None] * c12) / det[..., None]
+            f = np.einsum("bnij,bnj->bni", rl, np.broadcast_to(disc[..., :3], rl.shape[:-1]))
+            forces += [f, -f]
+            torques += [mom, -mom]
+            points += [x["pu"], x["pu"]]
+        if self.nl:
+            fs = (lig[:, self.seg_lig] / x["ls"])[..., None] * x["v"]  # on the start site, towards the end site
+            forces += [fs, -fs]
+            points += [x["pa"], x["pb"]]
+        out = np.zeros((nb, len(self.free), 6))
+        if forces:
+            fe = np.concatenate(forces, axis=1)
+            te = _cross(np.concatenate(points, axis=1) - P[:, self.end_body], fe)
+            if self.nd:
+                te[:, : 2 * self.nd] += np.concatenate(torques, axis=1)
+            out[..., :3] = (self.incidence @ fe)[:, self.free]
+            out[..., 3:] = np.einsum("bnji,bnj->bni", R[:, self.free], (self.incidence @ te)[:, self.free])
+        q = np.zeros((nb, self.nv))
+        q[:, self.qidx] = out.reshape(nb, -1)
+        return q
+
+    def contact_mapping(self, P: np.ndarray, R: np.ndarray, con: dict) -> np.ndarray:
+        """Generalised forces (B, nv) of contact forces of frozen magnitude con["f"] along normals that move with
+        the bodies: the centre line of two spheres, or a box face normal fixed in the box's body. The force acts
+        through the sphere centre (its line of action passes through it), +f n on body 2, -f n on body 1."""
+        nb = P.shape[0]
+        c1 = P[:, con["b1"]] + np.einsum("bnij,nj->bni", R[:, con["b1"]], con["l1"])
+        c2 = P[:, con["b2"]] + np.einsum("bnij,nj->bni", R[:, con["b2"]], con["l2"])
+        line = c2 - c1
+        n_ss = line / np.sqrt(np.sum(line * line, axis=-1, keepdims=True))
+        n_box = np.einsum("bnij,nj->bni", R[:, con["nb"]], con["nloc"])
+        n = np.where(con["ss"][:, None], n_ss, n_box)
+        pt = np.where(con["pt1"][:, None], c1, c2)
+        fe = np.concatenate([-con["f"][:, None] * n, con["f"][:, None] * n], axis=1)
+        body = np.concatenate([con["b1"], con["b2"]])
+        te = _cross(np.concatenate([pt, pt], axis=1) - P[:, body], fe)
+        inc = np.zeros((P.shape[1], len(body)))
+        inc[body, np.arange(len(body))] = 1.0
+        out = np.zeros((nb, len(self.free), 6))
+        out[..., :3] = (inc @ fe)[:, self.free]
+        out[..., 3:] = np.einsum("bnji,bnj->bni", R[:, self.free], (inc @ te)[:, self.free])
+        q = np.zeros((nb, self.nv))
+        q[:, self.qidx] = out.reshape(nb, -1)
+        return q
+
+    def external(self, P: np.ndarray, R: np.ndarray, load: "Load | None", gravity: bool) -> np.ndarray:
+        """Generalised forces (B, nv) of the load and (optionally) gravity."""
+        nb = P.shape[0]
+        out = np.zeros((nb, len(self.free), 6))
+        if gravity:
+            out[..., :3] += self.weight
+            out[..., 3:] += _cross(self.com, np.einsum("bnji,nj->bni", R[:, self.free], self.weight))
+        if load is not None:
+            b = self.body_id[load.body]
+            if self.adr[b] >= 0:
+                k = int(np.searchsorted(self.free, b))
+                f_loc = np.einsum("bji,j->bi", R[:, b], load.force)
+                out[:, k, :3] += load.force
+                out[:, k, 3:] += np.einsum("bji,j->bi", R[:, b], load.torque) + _cross(load.point_local, f_loc)
+        q = np.zeros((nb, self.nv))
+        q[:, self.qidx] = out.reshape(nb, -1)
+        return q
+
+    def __call__(self, P: np.ndarray, R: np.ndarray, load: "Load | None" = None, gravity: bool = False) -> np.ndarray:
+        """Soft-tissue + load (+ gravity) generalised forces (B, nv)."""
+        x = self.coordinates(P, R)
+        disc, lig, _, _ = self.laws(x)
+        return self.mapping(P, R, x, disc, lig) + self.external(P, R, load, gravity)
+
+    def stiffness(self, P0: np.ndarray, R0: np.ndarray, load: "Load | None", gravity: bool, h: float,
+                  rot: np.ndarray, contacts: dict | None = None) -> np.ndarray:
+        """-dQ/dq (nv, nv) at one posture (P0 (1,nbody,3), R0): the element laws' tangents on their current
+        branch (a consistent generalised Jacobian at the kinks: tension/compression, slack/taut, table points)
+        times the coordinate Jacobians, plus the geometric and external parts by forward differences of smooth
+        functions (coordinates; mapping with the element forces frozen; load and gravity)."""
+        nv = self.nv
+        P = np.repeat(P0, nv + 1, axis=0)
+        R = np.repeat(R0, nv + 1, axis=0)
+        for b in self.free:
+            a = self.adr[b]
+            P[1 + a + np.arange(3), b, np.arange(3)] += h
+            R[1 + a + 3 + np.arange(3), b] = R0[0, b] @ rot
+        x = self.coordinates(P, R)
+        disc, lig, k_disc, k_lig = self.laws(x, tangent=True)
+        q = self.mapping(P, R, x, disc, lig) + self.external(P, R, load, gravity)
+        if contacts is not None:
+            q += self.contact_mapping(P, R, contacts)  # R = -(soft + load + gravity + J^T f)
+        kmat = -(q[1:] - q[0]).T / h
+        if self.nd:
+            jd = (x["disc"][1:] - x["disc"][0]) / h  # (nv, nd, 6)
+            kmat -= (jd.reshape(nv, -1) * k_disc.ravel()) @ jd.reshape(nv, -1).T
+        if self.nl:
+            jl = (x["length"][1:] - x["length"][0]) / h  # (nv, nl)
+            kmat += (jl * k_lig) @ jl.T
+        return kmat
+
+
 class StaticSolver:
     def __init__(self, c: Compiled, tol: float = 1e-6, muscle_force: np.ndarray | None = None):
         import mujoco
@@ -41,25 +318,23 @@ class StaticSolver:
         self.c = c
         self.m = c.model
         self.d = mujoco.MjData(self.m)
-        self.forces = PassiveForces(c)
+        self._forces = None
+        self.batch = BatchedForces(c)
         self.tol = tol
         self.muscle_force = muscle_force
         nv = self.m.nv
         rot = np.zeros(nv, dtype=bool)
-        for b, a in enumerate(self.forces.dof_adr):
-            if a >= 0:
-                rot[a + 3:a + 6] = True
-        self.x_scale = np.where(rot, 1e-2, 1e-3)
-        self.q_ref = self.m.qpos0.copy()
+        for a in self.batch.adr[self.batch.free]:
+            rot[a + 3:a + 6] = True
+        self.x_scale = np.where(rot, 1e-2, 1e-3)  # unknowns scaled to 0.01 rad and 1 mm
+        self.h = 1e-7  # finite-difference step, m or rad
+        self._pert_rot = np.array([_rot(k, self.h) for k in range(3)])
         self.evaluations = 0
-        self._jac: np.ndarray | None = None
+        self.radius = 1.0  # trust region (scaled units), carried from one load step to the next
+        self.q_ref = self.m.qpos0.copy()  # last equilibrium found (start of the next solve by default)
+        self.trace = None  # optional callable(dict) per iteration, for diagnosis
 
     # -------------------------------------------------------------------------------------------- residual
-    def qpos_of(self, x: np.ndarray) -> np.ndarray:
-        q = self.q_ref.copy()
-        self.mj.mj_integratePos(self.m, q, x * self.x_scale, 1.0)
-        return q
-
     def set_posture(self, qpos: np.ndarray) -> None:
         d = self.d
         d.qpos[:] = qpos
@@ -67,97 +342,262 @@ class StaticSolver:
         d.qacc[:] = 0.0
         self.mj.mj_inverse(self.m, d)
 
-    def load_force(self, load: Load | None) -> np.ndarray:
-        q = np.zeros(self.m.nv)
-        if load is None:
-            return q
-        b = self.c.body_id[load.body]
-        xm = self.d.xmat[b].reshape(3, 3)
-        p = self.d.xpos[b] + xm @ load.point_local
-        self.forces.apply_wrench(q, self.d, np.array([b]), load.force[None], load.torque[None], p[None])
-        return q
+    def _poses(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.d.xpos[None].copy(), self.d.xmat.reshape(1, -1, 3, 3).copy()
+
+    @property
+    def forces(self) -> PassiveForces:
+        """The reference force function (built on first use: only muscle tensions need it here)."""
+        if self._forces is None:
+            self._forces = PassiveForces(self.c)
+        return self._forces
+
+    def _muscle(self) -> np.ndarray:
+        tension = np.zeros(self.forces.ntendon)
+        tension[self.c.muscle_tendon] = self.muscle_force
+        return self.forces.tendon_forces(self.d, tension)
 
     def residual_at(self, qpos: np.ndarray, load: Load | None) -> np.ndarray:
+        """R(q) (nv,), N and N m; leaves self.d at qpos."""
         self.set_posture(qpos)
         self.evaluations += 1
-        soft = self.forces(self.d, muscle_force=self.muscle_force)
-        return self.d.qfrc_inverse - soft - self.load_force(load)
+        P, R = self._poses()
+        r = self.d.qfrc_inverse - self.batch(P, R, load)[0]
+        if self.muscle_force is not None and len(self.c.muscle_tendon):
+            r = r - self._muscle()
+        return r
+
+    def _active_contacts(self) -> tuple[np.ndarray, dict | None]:
+        """Constraint rows and geometry of the contacts pushing at the current posture (frictionless, condim 1)."""
+        m, d = self.m, self.d
+        rows, desc = [], {k: [] for k in ("b1", "b2", "l1", "l2", "nb", "nloc", "ss", "pt1", "f")}
+        sphere = self.mj.mjtGeom.mjGEOM_SPHERE
+        for k in range(d.ncon):
+            con = d.contact[k]
+            i = con.efc_address
+            if i < 0 or d.efc_force[i] <= 0.0:
+                continue
+            g1, g2 = con.geom1, con.geom2
+            b1, b2 = m.geom_bodyid[g1], m.geom_bodyid[g2]
+            s1, s2 = m.geom_type[g1] == sphere, m.geom_type[g2] == sphere
+            nb = b1 if not s1 else b2  # the box (if any) carries the normal
+            desc["b1"].append(b1); desc["b2"].append(b2)
+            desc["l1"].append(m.geom_pos[g1]); desc["l2"].append(m.geom_pos[g2])
+            desc["nb"].append(nb)
+            desc["nloc"].append(d.xmat[nb].reshape(3, 3).T @ con.frame[:3])
+            desc["ss"].append(bool(s1 and s2)); desc["pt1"].append(bool(s1)); desc["f"].append(d.efc_force[i])
+            rows.append(i)
+        if not rows:
+            return np.zeros(0, dtype=int), None
+        return np.array(rows), {k: np.array(v) for k, v in desc.items()}
+
+    def contact_stiffness(self, rows: np.ndarray | None = None) -> np.ndarray:
+        """J^T diag(-df/dr) J (nv, nv) of the pushing contacts at the current posture (material part)."""
+        nv, d = self.m.nv, self.d
+        if rows is None:
+            rows = np.flatnonzero(d.efc_force[: d.nefc] > 0.0)
+        if not len(rows):
+            return np.zeros((nv, nv))
+        n = d.nefc
+        jac = np.zeros((n, nv))
+        if self.mj.mj_isSparse(self.m):
+            self.mj.mju_sparse2dense(jac, d.efc_J, d.efc_J_rownnz[:n], d.efc_J_rowadr[:n], d.efc_J_colind)
+        else:
+            jac[:] = d.efc_J[: n * nv].reshape(n, nv)
+        jac = jac[rows]
+        kk, imp, dimp = d.efc_KBIP[rows, 0], d.efc_KBIP[rows, 2], d.efc_KBIP[rows, 3]
+        r = d.efc_pos[rows] - d.efc_margin[rows]
+        diag_a = imp / ((1.0 - imp) * d.efc_D[rows])
+        dfdr = -kk / diag_a * (imp * imp / (1.0 - imp) + r * dimp * imp * (2.0 - imp) / (1.0 - imp) ** 2)
+        return jac.T @ (-dfdr[:, None] * jac)
+
+    def stiffness(self, load: Load | None) -> np.ndarray:
+        """K = dR/dq (nv, nv) at the posture of the last `residual_at` call (see module docstring)."""
+        rows, con = self._active_contacts()
+        P0, R0 = self._poses()
+        return self.batch.stiffness(P0, R0, load, True, self.h, self._pert_rot, con) + self.contact_stiffness(rows)
 
     # -------------------------------------------------------------------------------------------- solving
-    def _energy_residual(self, x: np.ndarray, load: Load | None) -> np.ndarray:
-        """Residual conjugate to the scaled unknowns: dPi/dx = x_scale * R (the potential-energy gradient)."""
-        return self.residual_at(self.qpos_of(x), load) * self.x_scale
+    def _step(self, g: np.ndarray, k: np.ndarray, radius: float):
+        """Trust-region step (scaled units) for gradient g and stiffness k (scaled): dx = -(K_sym + lam I)^-1 g,
+        and lam (None for a plain Newton step -K^-1 g)."""
+        try:
+            dx = np.linalg.solve(k, -g)
+            if np.all(np.isfinite(dx)) and np.linalg.norm(dx) <= radius:
+                return dx, None
+        except np.linalg.LinAlgError:
+            pass
+        w, v = np.linalg.eigh(0.5 * (k + k.T))
+        gt = v.T @ g
+        lam_lo = max(0.0, -w[0]) + 1e-12 * max(1.0, abs(w[-1]))
 
-    def _fd_jacobian(self, x: np.ndarray, g: np.ndarray, load: Load | None, h: float = 1e-4) -> np.ndarray:
-        jac = np.empty((g.size, x.size))
-        for i in range(x.size):
-            xp = x.copy()
-            xp[i] += h
-            jac[:, i] = (self._energy_residual(xp, load) - g) / h
-        return 0.5 * (jac + jac.T)  # conservative elements: the stiffness is symmetric
+        def norm(lam: float) -> float:
+            return float(np.linalg.norm(gt / (w + lam)))
 
-    def solve(self, load: Load | None, qpos_start: np.ndarray | None = None, max_iter: int = 200) -> tuple[np.ndarray, SolverInfo]:
-        """Equilibrium under `load` starting from `qpos_start` (default: the last reference posture).
-
-        Damped Newton on the potential energy (Levenberg-Marquardt form): dx = -(K + lam (diag K + eps)) ^-1 g,
-        accepted when the trapezoidal energy change 0.5 (g + g_new) . dx is negative, so zero-stiffness directions
-        (neutral zones: slack ligaments, touching contacts) are crossed instead of stalling a Gauss-Newton step.
-        """
-        if qpos_start is not None:
-            self.q_ref = qpos_start.copy()
-        x = np.zeros(self.m.nv)
-        g = self._energy_residual(x, load)
-        kmat = self._jac if self._jac is not None else self._fd_jacobian(x, g, load)
-        fresh = self._jac is None
-        lam = 1e-8
-        radius = 1.0  # trust region, scaled units (1 mm / 0.01 rad)
-        it = 0
-        for it in range(1, max_iter + 1):
-            if np.max(np.abs(g / self.x_scale)) <= self.tol:
-                it -= 1
-                break
-            d = np.abs(np.diag(kmat)) + 1e-9 * (np.abs(np.diag(kmat)).max() + 1e-12)
-            accepted = False
-            for _ in range(16):
-                dx = -np.linalg.solve(kmat + lam * np.diag(d), g)
-                step = np.max(np.abs(dx))
-                if step > radius:
-                    dx *= radius / step
-                g_new = self._energy_residual(x + dx, load)
-                if 0.5 * (g + g_new) @ dx < 0.0 or np.max(np.abs(g_new / self.x_scale)) <= self.tol:
-                    accepted = True
+        if norm(lam_lo) <= radius and w[0] > 0:
+            lam = lam_lo
+        else:
+            lo, hi = lam_lo, lam_lo + np.linalg.norm(g) / radius + abs(w[0])
+            for _ in range(60):  # bisection (geometric) on ||dx(lam)|| = radius
+                mid = np.sqrt(lo * hi) if lo > 0 else 0.5 * hi
+                if norm(mid) > radius:
+                    lo = mid
+                else:
+                    hi = mid
+                if hi - lo <= 1e-6 * hi:
                     break
-                lam = max(lam * 10.0, 1e-6)
-                radius = max(radius * 0.5, 1e-6)
-            if accepted:
-                y = g_new - g
-                kmat = kmat + np.outer(y - kmat @ dx, dx) / (dx @ dx)  # Broyden update
-                kmat = 0.5 * (kmat + kmat.T)
-                x, g = x + dx, g_new
-                lam = max(lam / 10.0, 1e-8)
-                radius = min(radius * 2.0, 10.0)
-                fresh = False
-            elif not fresh:
-                kmat = self._fd_jacobian(x, g, load)
-                fresh, lam = True, 1e-8
-            else:
-                break
-        qpos = self.qpos_of(x)
-        res = float(np.max(np.abs(g / self.x_scale)))
-        self.q_ref = qpos.copy()
-        self._jac = kmat
-        return qpos, SolverInfo(converged=res <= self.tol, residual=res, iterations=it, method="damped_newton_energy")
+            lam = hi
+        return -v @ (gt / (w + lam)), lam
 
-    def solve_path(self, load: Load, fractions: np.ndarray, qpos_start: np.ndarray) -> list[tuple[float, np.ndarray, SolverInfo]]:
-        """Equilibria along a load path (fractions of `load`), each warm-started from the previous one."""
+    def _move(self, q: np.ndarray, dx: np.ndarray) -> np.ndarray:
+        q_new = q.copy()
+        self.mj.mj_integratePos(self.m, q_new, dx * self.x_scale, 1.0)
+        return q_new
+
+    def _contact_keys(self) -> set:
+        """(geom1, geom2) of the contacts pushing at the current posture."""
+        d = self.d
+        return {(int(d.contact.geom1[i]), int(d.contact.geom2[i])) for i in range(d.ncon)
+                if d.contact.efc_address[i] >= 0 and d.efc_force[d.contact.efc_address[i]] > 0}
+
+    def _new_contact_rows(self, keys: set) -> np.ndarray:
+        """Constraint rows of pushing contacts that are not in `keys`."""
+        d = self.d
+        return np.array([d.contact.efc_address[i] for i in range(d.ncon) if d.contact.efc_address[i] >= 0
+                         and d.efc_force[d.contact.efc_address[i]] > 0
+                         and (int(d.contact.geom1[i]), int(d.contact.geom2[i])) not in keys], dtype=int)
+
+    def _pair_distances(self) -> np.ndarray:
+        """Signed distance (m) of every contact pair at the current posture (kinematics must be current)."""
+        m, d = self.m, self.d
+        return np.array([self.mj.mj_geomDistance(m, d, m.pair_geom1[i], m.pair_geom2[i], 1.0, None) for i in range(m.npair)])
+
+    def _contact_fraction(self, q: np.ndarray, dx: np.ndarray, gap: float = 1e-7) -> float:
+        """Fraction of the step dx at which the first pair that is open at q closes (to a penetration of `gap`),
+        by linear interpolation of the pair distances; 1 if none closes."""
+        if not self.m.npair:
+            return 1.0
+        self.set_posture(q)
+        d0 = self._pair_distances()
+        self.set_posture(self._move(q, dx))
+        d1 = self._pair_distances()
+        hit = (d0 > 0) & (d1 < -gap)
+        if not hit.any():
+            return 1.0
+        return float(np.clip(np.min((d0[hit] + gap) / (d0[hit] - d1[hit])), 1e-6, 1.0))
+
+    def _trial(self, q, dx, lam, k, kc0, load, radius, corrections):
+        """Residual after the step dx (and, for a truncated step, the corrector steps): q_new, r_new, energy
+        change (trapezoidal), total step."""
+        s = self.x_scale
+        g = self.r_scaled
+        q_new = self._move(q, dx)
+        r_new = self.residual_at(q_new, load)
+        actual = 0.5 * (g + r_new * s) @ dx
+        total = dx.copy()
+        if lam is None:
+            return q_new, r_new, actual, total
+        hs = 0.5 * (k + k.T) + lam * np.eye(len(dx))
+        for _ in range(corrections):
+            if np.max(np.abs(r_new)) <= self.tol:
+                break
+            kc = s[:, None] * self.contact_stiffness(self._new_contact_rows(kc0)) * s
+            dc = -np.linalg.solve(hs + kc, r_new * s)
+            if np.linalg.norm(dc) > radius:
+                break
+            q_c = self._move(q_new, dc)
+            r_c = self.residual_at(q_c, load)
+            if np.max(np.abs(r_c)) >= np.max(np.abs(r_new)):
+                self.residual_at(q_new, load)
+                break  # not a correction: keep the uncorrected trial point
+            actual += 0.5 * (r_new + r_c) * s @ dc
+            q_new, r_new, total = q_c, r_c, total + dc
+        return q_new, r_new, actual, total
+
+    def solve(self, load: Load | None, qpos_start: np.ndarray | None = None, max_iter: int = 60,
+              corrections: int = 2) -> tuple[np.ndarray, SolverInfo]:
+        """Equilibrium under `load` from `qpos_start` (default: the last equilibrium found).
+
+        A truncated (trust-region) step moves along soft directions on a straight line, while stiff constraints
+        (contacts, taut ligaments) are curved: the trial point is corrected by up to `corrections` steps
+        -(K_sym + K_new + lam I)^-1 R (same lam; K_new: stiffness of the contacts the trial step engaged), which restores the stiff directions and hardly moves along
+        the soft ones. The energy change is the trapezoidal sum over the corrected path. A rejected step that
+        closed an open contact pair is retried once, shortened to where that pair closes."""
+        s = self.x_scale
+        q = (qpos_start if qpos_start is not None else self.q_ref).copy()
+        r = self.residual_at(q, load)
+        k = kc0 = None
+        radius = max(self.radius, 1.0)
+        it = 0
+        while np.max(np.abs(r)) > self.tol and it < max_iter:
+            it += 1
+            if k is None:
+                k = s[:, None] * self.stiffness(load) * s  # S K S
+                kc0 = self._contact_keys()
+            g = self.r_scaled = r * s
+            dx, lam = self._step(g, k, radius)
+            for attempt in range(2):
+                q_new, r_new, actual, total = self._trial(q, dx, lam, k, kc0, load, radius, corrections)
+                pred = g @ total + 0.5 * total @ k @ total
+                rho = actual / pred if pred < 0 else -1.0
+                res_new = np.max(np.abs(r_new))
+                accept = (actual < 0 and rho > 0.05) or res_new <= self.tol or (
+                    lam is None and res_new < 0.9 * np.max(np.abs(r)))
+                if accept or attempt:
+                    break
+                alpha = self._contact_fraction(q, dx)
+                if alpha >= 1.0:
+                    break
+                dx = alpha * dx
+            step = np.linalg.norm(dx)
+            if rho < 0.25:
+                radius = max(0.25 * step, 1e-12)
+            elif rho > 0.75 and step > 0.99 * radius:
+                radius = min((4.0 if abs(rho - 1.0) < 0.05 else 2.0) * radius, 1e3)
+            elif attempt:
+                radius = max(step, 1e-12)
+            if self.trace is not None:
+                self.trace(dict(it=it, res=np.max(np.abs(r)), res_new=np.max(np.abs(r_new)), step=step, radius=radius,
+                                rho=rho, accept=accept, nefc=self.d.nefc, imax=int(np.argmax(np.abs(r))),
+                                jmax=int(np.argmax(np.abs(dx))), corrected=lam is not None, attempt=attempt))
+            if accept:
+                q, r, k = q_new, r_new, None
+            else:
+                self.set_posture(q)  # back to the accepted posture for the next stiffness
+            if radius < 1e-10:
+                break
+        res = float(np.max(np.abs(r)))
+        self.radius = radius
+        if res <= self.tol:
+            self.q_ref = q.copy()
+        return q, SolverInfo(converged=res <= self.tol, residual=res, iterations=it, method=METHOD)
+
+    def solve_path(self, load: Load, fractions: np.ndarray, qpos_start: np.ndarray,
+                   max_halvings: int = 8) -> list[tuple[float, np.ndarray, SolverInfo]]:
+        """Equilibria along a load path (fractions of `load`), each warm-started from the previous one. An increment
+        that fails is halved (up to `max_halvings` times) and the path continued from the intermediate equilibria."""
         out = []
-        q = qpos_start.copy()
-        self.q_ref = q.copy()
-        self._jac = None
+        q, f_prev = qpos_start.copy(), 0.0
+        self.radius = 1.0
         for f in fractions:
-            q, info = self.solve(load.scaled(float(f)), q)
-            if not info.converged:  # one fresh attempt with a new Jacobian before giving up
-                self._jac = None
-                q, info = self.solve(load.scaled(float(f)), q)
-            out.append((float(f), q.copy(), info))
+            f = float(f)
+            total, done, span, info = 0, f_prev, f - f_prev, None
+            halvings = 0
+            while True:
+                target = done + span
+                q_try, info = self.solve(load.scaled(target), q)
+                total += info.iterations
+                if info.converged:
+                    q, done = q_try, target
+                    if abs(done - f) <= 1e-12 * max(1.0, abs(f)):
+                        break
+                    span = f - done  # try the rest of the increment at once
+                elif halvings < max_halvings:
+                    halvings += 1
+                    span *= 0.5
+                else:
+                    q = q_try
+                    break
+            f_prev = f
+            out.append((f, q.copy(), SolverInfo(converged=info.converged, residual=info.residual, iterations=total, method=METHOD)))
         return out
