@@ -235,20 +235,28 @@ class BatchedForces:
         return q
 
     def contact_mapping(self, P: np.ndarray, R: np.ndarray, con: dict) -> np.ndarray:
-        """Generalised forces (B, nv) of contact forces of frozen magnitude con["f"] along normals that move with
-        the bodies: the centre line of two spheres, or a box face normal fixed in the box's body. The force acts
-        through the sphere centre (its line of action passes through it), +f n on body 2, -f n on body 1."""
+        """Generalised forces (B, nv) of contact forces of frozen magnitude con["f"] whose normals move with the
+        bodies as MuJoCo's sphere-sphere and sphere-box collisions define them: the centre line of two spheres;
+        from the closest point of the box (its clamped local coordinates: face, edge or corner) to the sphere
+        centre. +f n on the sphere's body, -f n on the other, both through the sphere centre (the line of action
+        passes through it)."""
         nb = P.shape[0]
-        c1 = P[:, con["b1"]] + np.einsum("bnij,nj->bni", R[:, con["b1"]], con["l1"])
-        c2 = P[:, con["b2"]] + np.einsum("bnij,nj->bni", R[:, con["b2"]], con["l2"])
-        line = c2 - c1
+        bs, bo = con["bs"], con["bo"]
+        cs = P[:, bs] + np.einsum("bnij,nj->bni", R[:, bs], con["ls"])
+        co = P[:, bo] + np.einsum("bnij,nj->bni", R[:, bo], con["lo"])  # other sphere centre, or box centre
+        line = cs - co
         n_ss = line / np.sqrt(np.sum(line * line, axis=-1, keepdims=True))
-        n_box = np.einsum("bnij,nj->bni", R[:, con["nb"]], con["nloc"])
+        rb = R[:, bo] @ con["rot"]  # box frame in the world
+        loc = np.einsum("bnji,bnj->bni", rb, line)
+        out_box = loc - np.clip(loc, -con["half"], con["half"])
+        dist = np.sqrt(np.sum(out_box * out_box, axis=-1, keepdims=True))
+        n_loc = np.where(dist > 0, out_box / np.where(dist > 0, dist, 1.0), con["nloc"])
+        n_box = np.einsum("bnij,bnj->bni", rb, n_loc)
         n = np.where(con["ss"][:, None], n_ss, n_box)
-        pt = np.where(con["pt1"][:, None], c1, c2)
-        fe = np.concatenate([-con["f"][:, None] * n, con["f"][:, None] * n], axis=1)
-        body = np.concatenate([con["b1"], con["b2"]])
-        te = _cross(np.concatenate([pt, pt], axis=1) - P[:, body], fe)
+        f = con["f"][:, None] * n
+        fe = np.concatenate([f, -f], axis=1)
+        body = np.concatenate([bs, bo])
+        te = _cross(np.concatenate([cs, cs], axis=1) - P[:, body], fe)
         inc = np.zeros((P.shape[1], len(body)))
         inc[body, np.arange(len(body))] = 1.0
         out = np.zeros((nb, len(self.free), 6))
@@ -368,24 +376,27 @@ class StaticSolver:
         return r
 
     def _active_contacts(self) -> tuple[np.ndarray, dict | None]:
-        """Constraint rows and geometry of the contacts pushing at the current posture (frictionless, condim 1)."""
-        m, d = self.m, self.d
-        rows, desc = [], {k: [] for k in ("b1", "b2", "l1", "l2", "nb", "nloc", "ss", "pt1", "f")}
-        sphere = self.mj.mjtGeom.mjGEOM_SPHERE
+        """Constraint rows and geometry (see BatchedForces.contact_mapping) of the contacts pushing at the current
+        posture (frictionless, condim 1; sphere-sphere or sphere-box pairs)."""
+        m, d, mj = self.m, self.d, self.mj
+        rows, desc = [], {k: [] for k in ("bs", "bo", "ls", "lo", "rot", "half", "nloc", "ss", "f")}
+        sphere = mj.mjtGeom.mjGEOM_SPHERE
         for k in range(d.ncon):
             con = d.contact[k]
             i = con.efc_address
             if i < 0 or d.efc_force[i] <= 0.0:
                 continue
             g1, g2 = con.geom1, con.geom2
-            b1, b2 = m.geom_bodyid[g1], m.geom_bodyid[g2]
-            s1, s2 = m.geom_type[g1] == sphere, m.geom_type[g2] == sphere
-            nb = b1 if not s1 else b2  # the box (if any) carries the normal
-            desc["b1"].append(b1); desc["b2"].append(b2)
-            desc["l1"].append(m.geom_pos[g1]); desc["l2"].append(m.geom_pos[g2])
-            desc["nb"].append(nb)
-            desc["nloc"].append(d.xmat[nb].reshape(3, 3).T @ con.frame[:3])
-            desc["ss"].append(bool(s1 and s2)); desc["pt1"].append(bool(s1)); desc["f"].append(d.efc_force[i])
+            gs, go, sign = (g1, g2, -1.0) if m.geom_type[g1] == sphere else (g2, g1, 1.0)  # frame: from g1 to g2
+            rot = np.zeros(9)
+            mj.mju_quat2Mat(rot, m.geom_quat[go])
+            rot = rot.reshape(3, 3)
+            bo = m.geom_bodyid[go]
+            desc["bs"].append(m.geom_bodyid[gs]); desc["bo"].append(bo)
+            desc["ls"].append(m.geom_pos[gs]); desc["lo"].append(m.geom_pos[go])
+            desc["rot"].append(rot); desc["half"].append(m.geom_size[go])
+            desc["nloc"].append((d.xmat[bo].reshape(3, 3) @ rot).T @ (sign * con.frame[:3]))
+            desc["ss"].append(bool(m.geom_type[go] == sphere)); desc["f"].append(d.efc_force[i])
             rows.append(i)
         if not rows:
             return np.zeros(0, dtype=int), None
