@@ -561,12 +561,12 @@ class StaticSolver:
                     break
                 dx = alpha * dx
             step = np.linalg.norm(dx)
-            if rho < 0.25:
+            if attempt and accept:
+                pass  # shortened to the first closing contact: the region stays, the next stiffness sees it
+            elif rho < 0.25:
                 radius = max(0.25 * step, 1e-12)
             elif rho > 0.75 and step > 0.99 * radius:
                 radius = min((4.0 if abs(rho - 1.0) < 0.05 else 2.0) * radius, 1e3)
-            elif attempt:
-                radius = max(step, 1e-12)
             if self.trace is not None:
                 self.trace(dict(it=it, res=np.max(np.abs(r)), res_new=np.max(np.abs(r_new)), step=step, radius=radius,
                                 rho=rho, accept=accept, nefc=self.d.nefc, imax=int(np.argmax(np.abs(r))),
