@@ -1,7 +1,12 @@
 """The per-step soft-tissue force computation: discs, ligaments (and muscles) -> generalised forces (nv,).
 
-One vectorised numpy function reused by every protocol (static residual and dynamic stepping). Requires
-`mj_fwdPosition` (poses, tendon lengths and Jacobians) and, for rates, `mj_fwdVelocity` on the data.
+One function reused by every protocol (static residual and dynamic stepping). Requires `mj_fwdPosition` (poses,
+tendon lengths and Jacobians) and, for rates, `mj_fwdVelocity` on the data.
+
+Two implementations of the same laws: the vectorised numpy one (`PassiveForces.reference`, the reference) and a
+native C kernel (`headneck_cli/native/passive.c`, ~20x faster), used by default when it compiles. The environment
+variable ``HEADNECK_NATIVE=0`` (or ``PassiveForces(c, native=False)``) forces the numpy path;
+`PassiveForces.backend` tells which one an instance uses.
 """
 
 from __future__ import annotations
@@ -19,9 +24,12 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 class PassiveForces:
-    """Callable: ``qfrc = forces(data, dynamic=False, muscle_force=None)``."""
+    """Callable: ``qfrc = forces(data, dynamic=False, with_rates=False, muscle_force=None)``.
 
-    def __init__(self, c: Compiled):
+    ``native``: None = the C kernel when available and not disabled by HEADNECK_NATIVE=0, False = numpy.
+    """
+
+    def __init__(self, c: Compiled, native: bool | None = None):
         import mujoco
 
         m = c.model
@@ -40,6 +48,100 @@ class PassiveForces:
             np.arange(m.ten_J_rowadr[t], m.ten_J_rowadr[t] + m.ten_J_rownnz[t]) for t in range(m.ntendon)
         ]) if m.ntendon else np.zeros(0, dtype=int)
         self.ntendon = m.ntendon
+        self._native = self._native_setup(m, required=bool(native)) if native is not False else None
+        self.backend = "native" if self._native is not None else "numpy"
+
+    # ------------------------------------------------------------------------------------------- native path
+    def _native_setup(self, m, required: bool):
+        """Pack the model constants for passive.c (arrays kept alive on self); None if the kernel is unavailable
+        (RuntimeError instead when `required`: PassiveForces(c, native=True), which ignores HEADNECK_NATIVE)."""
+        import ctypes
+
+        from headneck_cli import native
+
+        lib = native.library(ignore_env=required)
+        if lib is None:
+            if required:
+                raise RuntimeError(native.status())
+            return None
+        c = self.c
+        keep: list[np.ndarray] = []
+
+        def arr(a, dtype) -> int:
+            a = np.ascontiguousarray(a, dtype=dtype)
+            if a.size == 0:
+                a = np.zeros(1, dtype=dtype)  # a valid pointer even for empty inputs
+            keep.append(a)
+            return a.ctypes.data
+
+        i32, f64 = np.int32, np.float64
+        tab_x: list[np.ndarray] = []
+        tab_y: list[np.ndarray] = []
+
+        def tables(curves) -> tuple[list[int], list[int]]:
+            adr, n = [], []
+            for xp, fp in curves:
+                adr.append(sum(len(x) for x in tab_x))
+                n.append(len(xp))
+                tab_x.append(np.asarray(xp, dtype=f64))
+                tab_y.append(np.asarray(fp, dtype=f64))
+            return adr, n
+
+        nd = len(c.discs) if c.disc_law is not None else 0
+        st = native.Model(nv=m.nv, nbody=m.nbody, ndisc=nd, ntendon=m.ntendon)
+        st.body_rootid, st.dof_adr = arr(self.root, i32), arr(self.dof_adr, i32)
+        st.ten_rownnz, st.ten_rowadr = arr(m.ten_J_rownnz, i32), arr(m.ten_J_rowadr, i32)
+        st.ten_colind = arr(m.ten_J_colind, i32)
+        if nd:
+            law = c.disc_law
+            st.disc_upper, st.disc_lower = arr(c.disc_upper, i32), arr(c.disc_lower, i32)
+            st.disc_pos_u, st.disc_rot_u = arr(c.disc_pos_u, f64), arr(c.disc_rot_u, f64)
+            st.disc_pos_l, st.disc_rot_l = arr(c.disc_pos_l, f64), arr(c.disc_rot_l, f64)
+            st.disc_par = arr(np.stack([law.k_ant, law.k_post, law.k_lat, law.k_ten, law.k_comp, law.k_lb, law.k_ar,
+                                        law.c_trans, law.c_rot, law.dynamic_factor], axis=1), f64)
+            (fa, fn), (ea, en) = tables(law.flex), tables(law.ext)
+            st.flex_adr, st.flex_n, st.ext_adr, st.ext_n = arr(fa, i32), arr(fn, i32), arr(ea, i32), arr(en, i32)
+        if c.lig_law is not None and len(c.lig_tendon):
+            law = c.lig_law
+            ca, cn = tables(law.curves)
+            st.nlig = len(c.lig_tendon)
+            st.lig_tendon = arr(c.lig_tendon, i32)
+            st.lig_adr = arr(np.asarray(ca)[law.curve_index], i32)
+            st.lig_n = arr(np.asarray(cn)[law.curve_index], i32)
+            st.lig_rest, st.lig_damp = arr(law.rest_length, f64), arr(law.damping, f64)
+        st.nmus = len(c.muscle_tendon)
+        st.mus_tendon = arr(c.muscle_tendon, i32)
+        st.tab_x = arr(np.concatenate(tab_x) if tab_x else [], f64)
+        st.tab_y = arr(np.concatenate(tab_y) if tab_y else [], f64)
+        st.tension = arr(np.zeros(m.ntendon), f64)
+        self._keep = keep
+        self._model_struct = st
+        self._out = np.zeros(m.nv)
+        self._mus = np.zeros(max(st.nmus, 1))
+        self._ten = np.zeros(max(m.ntendon, 1))
+        self._ptr = (ctypes.addressof(st), self._out.ctypes.data, self._mus.ctypes.data, self._ten.ctypes.data)
+        self._data_cache: dict[int, tuple] = {}
+        self._nnz = int(np.sum(m.ten_J_rownnz))
+        return lib
+
+    def _data_ptr(self, data) -> tuple[int, int, int]:
+        """Addresses of a `hn_data` struct pointing into `data`, of data.ten_J and of data.qfrc_applied (cached per MjData; the cache
+        holds the data alive so its id is not reused while cached)."""
+        hit = self._data_cache.get(id(data))
+        if hit is not None:
+            return hit[2]
+        import ctypes
+
+        from headneck_cli import native
+
+        if data.xpos.shape[0] != self.root.shape[0] or data.ten_J.size != self._nnz or data.qvel.size != self.nv:
+            raise ValueError("PassiveForces: data does not belong to this compiled model")
+        st = native.Data(*(getattr(data, n).ctypes.data for n in
+                           ("xpos", "xmat", "cvel", "subtree_com", "ten_length", "ten_velocity", "ten_J")))
+        if len(self._data_cache) >= 8:
+            self._data_cache.pop(next(iter(self._data_cache)))
+        self._data_cache[id(data)] = (data, st, (ctypes.addressof(st), st.ten_J, data.qfrc_applied.ctypes.data))
+        return self._data_cache[id(data)][2]
 
     # ---------------------------------------------------------------------------------------------- kinematics
     def tendon_jacobian(self, data) -> np.ndarray:
@@ -123,10 +225,55 @@ class PassiveForces:
 
     def tendon_forces(self, data, tension: np.ndarray) -> np.ndarray:
         """Generalised force of tensions (N, >= 0 pulls the ends together) on all tendons, ordered by tendon id."""
+        if self._native is None or not self.ntendon:
+            return self._tendon_forces_numpy(data, tension)
+        self._ten[:] = tension
+        model, out, _, ten = self._ptr
+        self._native.hn_tendon_forces(model, self._data_ptr(data)[1], ten, out)
+        return self._out.copy()
+
+    def _tendon_forces_numpy(self, data, tension: np.ndarray) -> np.ndarray:
         return -self.tendon_jacobian(data).T @ tension
 
     def __call__(self, data, dynamic: bool = False, with_rates: bool = False,
                  muscle_force: np.ndarray | None = None) -> np.ndarray:
+        if self._native is None:
+            return self.reference(data, dynamic, with_rates, muscle_force)
+        model, out, mus, _ = self._ptr
+        if muscle_force is not None and len(self.c.muscle_tendon):
+            self._mus[:] = muscle_force
+        else:
+            mus = None
+        self._native.hn_passive(model, self._data_ptr(data)[0], bool(dynamic), bool(with_rates), mus, None, out)
+        return self._out.copy()
+
+    def apply(self, data, dynamic: bool = False, with_rates: bool = False, muscle_force: np.ndarray | None = None,
+              external: np.ndarray | None = None) -> bool:
+        """``data.qfrc_applied[:] = self(data, ...) + external`` in one native call (no temporaries: the dynamic
+        loop's form of `__call__`). Returns False if any entry is non-finite."""
+        if self._native is None:
+            q = self.reference(data, dynamic, with_rates, muscle_force)
+            if external is not None:
+                q += external
+            data.qfrc_applied[:] = q
+            return bool(np.all(np.isfinite(q)))
+        model, _, mus, _ = self._ptr
+        if muscle_force is not None and len(self.c.muscle_tendon):
+            self._mus[:] = muscle_force
+        else:
+            mus = None
+        ext, ext_ptr = None, None
+        if external is not None:
+            ext = np.ascontiguousarray(external, dtype=np.float64)  # held until after the call
+            if ext.shape != (self.nv,):
+                raise ValueError(f"external must have shape ({self.nv},), got {ext.shape}")
+            ext_ptr = ext.ctypes.data
+        dp = self._data_ptr(data)
+        return self._native.hn_passive(model, dp[0], bool(dynamic), bool(with_rates), mus, ext_ptr, dp[2]) == 0
+
+    def reference(self, data, dynamic: bool = False, with_rates: bool = False,
+                  muscle_force: np.ndarray | None = None) -> np.ndarray:
+        """The numpy implementation of `__call__` (reference for the native kernel)."""
         qfrc = self.disc_forces(data, dynamic=dynamic, with_rates=with_rates)
         if self.ntendon:
             tension = np.zeros(self.ntendon)
@@ -134,5 +281,5 @@ class PassiveForces:
                 tension[self.c.lig_tendon] = self.ligament_tension(data, with_rates=with_rates)
             if muscle_force is not None and len(self.c.muscle_tendon):
                 tension[self.c.muscle_tendon] = muscle_force
-            qfrc += self.tendon_forces(data, tension)
+            qfrc += self._tendon_forces_numpy(data, tension)
         return qfrc

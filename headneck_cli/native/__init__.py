@@ -1,0 +1,130 @@
+"""Optional native kernel of the per-step soft-tissue forces (`passive.c`, used by `headneck_cli.forces`).
+
+Compiled on first use with the system C compiler (``$CC``, else ``cc``/``gcc``/``clang``) into
+``$XDG_CACHE_HOME/headneck`` (default ``~/.cache/headneck``) under a name keyed by the hash of the source and the
+compile command, then loaded with ctypes. No compiler, a failed build or ``HEADNECK_NATIVE=0`` -> `library()`
+returns None and the numpy path is used (silently; `status()` tells why).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+from pathlib import Path
+
+SOURCE = Path(__file__).with_name("passive.c")
+CFLAGS = ["-O2", "-shared", "-fPIC", "-std=c99"]
+
+_P = ctypes.c_void_p
+
+
+class Model(ctypes.Structure):
+    """Mirror of `hn_model` in passive.c (constant per compiled model; pointers into arrays kept alive by the owner)."""
+
+    _fields_ = [(n, ctypes.c_int) for n in ("nv", "nbody", "ndisc", "nlig", "ntendon", "nmus")] + [
+        (n, _P) for n in ("body_rootid", "dof_adr", "ten_rownnz", "ten_rowadr", "ten_colind", "disc_upper",
+                          "disc_lower", "disc_pos_u", "disc_rot_u", "disc_pos_l", "disc_rot_l", "disc_par",
+                          "flex_adr", "flex_n", "ext_adr", "ext_n", "lig_tendon", "lig_adr", "lig_n", "lig_rest",
+                          "lig_damp", "mus_tendon", "tab_x", "tab_y", "tension")]
+
+
+class Data(ctypes.Structure):
+    """Mirror of `hn_data` in passive.c (pointers into one MjData)."""
+
+    _fields_ = [(n, _P) for n in ("xpos", "xmat", "cvel", "subtree_com", "ten_length", "ten_velocity", "ten_J")]
+
+
+_lib = None  # loaded ctypes library, False after a failed attempt, None before the first attempt
+_reason = "not loaded yet"
+
+
+def enabled() -> bool:
+    """False when the environment variable HEADNECK_NATIVE is 0/false/no/off."""
+    return os.environ.get("HEADNECK_NATIVE", "1").strip().lower() not in ("0", "false", "no", "off")
+
+
+def cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "headneck"
+
+
+def _compiler() -> str | None:
+    import shutil
+
+    cc = os.environ.get("CC")
+    if cc:
+        return shutil.which(cc)
+    return next((p for p in (shutil.which(n) for n in ("cc", "gcc", "clang")) if p), None)
+
+
+def _build() -> Path:
+    """Compile passive.c if its cached build is missing; returns the shared library path (raises on failure)."""
+    import hashlib
+    import platform
+    import subprocess
+    import tempfile
+
+    cc = _compiler()
+    if cc is None:
+        raise RuntimeError("no C compiler found (set CC or install cc/gcc/clang)")
+    src = SOURCE.read_bytes()
+    key = hashlib.sha256(src + " ".join([cc, *CFLAGS, platform.machine(), platform.system()]).encode()).hexdigest()[:16]
+    out = cache_dir() / f"passive-{key}.so"
+    if out.exists():
+        return out
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".so", dir=out.parent)
+    os.close(fd)
+    try:
+        r = subprocess.run([cc, *CFLAGS, "-o", tmp, str(SOURCE), "-lm"], capture_output=True, text=True, timeout=120)
+        if r.returncode != 0:
+            raise RuntimeError(f"{Path(cc).name} failed: {(r.stderr or r.stdout).strip()[:500]}")
+        os.replace(tmp, out)  # atomic: concurrent first uses do not see a half-written file
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return out
+
+
+def _load():
+    lib = ctypes.CDLL(str(_build()))
+    if lib.hn_sizeof_model() != ctypes.sizeof(Model) or lib.hn_sizeof_data() != ctypes.sizeof(Data):
+        raise RuntimeError("struct layout of passive.c and headneck_cli/native/__init__.py differ")
+    vp = _P
+    lib.hn_passive.argtypes = [vp, vp, ctypes.c_int, ctypes.c_int, vp, vp, vp]
+    lib.hn_passive.restype = ctypes.c_int
+    lib.hn_tendon_forces.argtypes = [vp, vp, vp, vp]
+    lib.hn_tendon_forces.restype = None
+    return lib
+
+
+def library(ignore_env: bool = False):
+    """The loaded native library, or None (disabled by HEADNECK_NATIVE=0 unless `ignore_env`, no compiler, failed
+    build)."""
+    global _lib, _reason
+    if not ignore_env and not enabled():
+        _reason = "disabled by HEADNECK_NATIVE=0"
+        return None
+    if _lib is None:
+        try:
+            _lib = _load()
+            _reason = f"native kernel {SOURCE.name} loaded"
+        except Exception as exc:  # any failure -> numpy fallback, reason kept for status()
+            _lib, _reason = False, f"native kernel unavailable ({type(exc).__name__}: {exc})"
+    return _lib or None
+
+
+def backend() -> str:
+    """'native' or 'numpy': the path `headneck_cli.forces.PassiveForces` takes by default right now."""
+    return "native" if library() is not None else "numpy"
+
+
+def status() -> str:
+    """One line: which path is active and why."""
+    return f"{backend()}: {_reason}"
+
+
+def reset() -> None:
+    """Forget the loaded library (next `library()` retries; used by the tests)."""
+    global _lib, _reason
+    _lib, _reason = None, "not loaded yet"
