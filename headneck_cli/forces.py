@@ -4,7 +4,8 @@ One function reused by every protocol (static residual and dynamic stepping). Re
 tendon lengths and Jacobians) and, for rates, `mj_fwdVelocity` on the data.
 
 Two implementations of the same laws: the vectorised numpy one (`PassiveForces.reference`, the reference) and a
-native C kernel (`headneck_cli/native/passive.c`, ~20x faster), used by default when it compiles. The environment
+native C kernel (`headneck_cli/native/passive.c`, 75-135x faster per call on the full model:
+benchmarks/bench_forces.py), used by default when it compiles. The environment
 variable ``HEADNECK_NATIVE=0`` (or ``PassiveForces(c, native=False)``) forces the numpy path;
 `PassiveForces.backend` tells which one an instance uses.
 """
@@ -26,7 +27,9 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 class PassiveForces:
     """Callable: ``qfrc = forces(data, dynamic=False, with_rates=False, muscle_force=None)``.
 
-    ``native``: None = the C kernel when available and not disabled by HEADNECK_NATIVE=0, False = numpy.
+    ``native``: None = the C kernel when available and not disabled by HEADNECK_NATIVE=0, False = numpy,
+    True = the C kernel regardless of HEADNECK_NATIVE (RuntimeError if it cannot be built). The native path keeps
+    per-instance work buffers: one instance must not be called from several threads at once.
     """
 
     def __init__(self, c: Compiled, native: bool | None = None):
@@ -48,7 +51,19 @@ class PassiveForces:
             np.arange(m.ten_J_rowadr[t], m.ten_J_rowadr[t] + m.ten_J_rownnz[t]) for t in range(m.ntendon)
         ]) if m.ntendon else np.zeros(0, dtype=int)
         self.ntendon = m.ntendon
+        self._native_arg = native
         self._native = self._native_setup(m, required=bool(native)) if native is not False else None
+        self.backend = "native" if self._native is not None else "numpy"
+
+    def __getstate__(self) -> dict:
+        """Copies and pickles carry no raw pointers: the native state is rebuilt for the new object."""
+        keep = ("c", "nv", "dof_adr", "root", "ten_flat", "ten_nz", "ntendon", "_native_arg", "backend")
+        return {k: self.__dict__[k] for k in keep}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        want = state["backend"] == "native"
+        self._native = self._native_setup(self.c.model, required=bool(self._native_arg)) if want else None
         self.backend = "native" if self._native is not None else "numpy"
 
     # ------------------------------------------------------------------------------------------- native path

@@ -228,3 +228,17 @@ def test_apply_writes_qfrc_applied(full, use_native):
     assert f.apply(d, False, False) is True
     assert rel_err(d.qfrc_applied, f.reference(d)) <= RTOL
     assert f.apply(d, external=np.full(full.model.nv, np.nan)) is False
+
+
+def test_copies_rebuild_their_own_native_state(full):
+    import copy
+
+    f = PassiveForces(full, native=True)
+    g = copy.deepcopy(f)
+    assert g.backend == "native" and g._ptr[0] != f._ptr[0]
+    d = random_state(full, np.random.default_rng(6), lin=0.002, ang=0.1, vel=0.5)
+    a = f(d, True, True)
+    assert np.array_equal(g(d, True, True), a)
+    del f
+    assert np.array_equal(g(d, True, True), a)
+    assert copy.deepcopy(PassiveForces(full, native=False)).backend == "numpy"
