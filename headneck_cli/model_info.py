@@ -29,5 +29,6 @@ def model_info(spec_dir: Path | None = None) -> dict:
         "muscles": len(c.muscles),
         "muscle_groups": len({m.group for m in c.muscles}),
         "total_mass_kg": round(moving_mass, 6),
+        "force_backend": __import__("headneck_cli.native", fromlist=["backend"]).backend(),
         "total_mass_note": "sum of Table 1 masses of C7..C0 (T1 is the fixed base; its numerical placeholder mass is excluded)",
     }

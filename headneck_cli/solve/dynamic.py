@@ -31,10 +31,8 @@ class Simulation:
             if self.muscles is not None:
                 tid = self.c.muscle_tendon
                 muscle_force = self.muscles.update(d.time, d.ten_length[tid], d.ten_velocity[tid], m.opt.timestep)
-            q = self.forces(d, dynamic=self.dynamic, with_rates=True, muscle_force=muscle_force)
-            if not np.all(np.isfinite(q)):
+            if not self.forces.apply(d, self.dynamic, True, muscle_force, external=self.external):
                 raise HeadneckError(f"non-finite soft-tissue force at t = {d.time:.4f} s", field="state")
-            d.qfrc_applied[:] = q + self.external
             mj.mj_step2(m, d)
 
     def warnings(self) -> dict[str, int]:
