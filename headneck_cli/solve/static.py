@@ -341,6 +341,14 @@ class StaticSolver:
         self.radius = 1.0  # trust region (scaled units), carried from one load step to the next
         self.q_ref = self.m.qpos0.copy()  # last equilibrium found (start of the next solve by default)
         self.trace = None  # optional callable(dict) per iteration, for diagnosis
+        self.stiffness_evaluations = 0
+        self._k = self._keys = None  # stiffness (scaled) carried between iterations and load steps
+        m = self.m
+        rot = np.zeros((m.ngeom, 9))
+        for g in range(m.ngeom):
+            mujoco.mju_quat2Mat(rot[g], m.geom_quat[g])
+        self._geom_rot = rot.reshape(-1, 3, 3)
+        self._sphere = np.asarray(m.geom_type) == mujoco.mjtGeom.mjGEOM_SPHERE
 
     # -------------------------------------------------------------------------------------------- residual
     def set_posture(self, qpos: np.ndarray) -> None:
@@ -365,42 +373,72 @@ class StaticSolver:
         tension[self.c.muscle_tendon] = self.muscle_force
         return self.forces.tendon_forces(self.d, tension)
 
+    def load_force(self, load: Load | None) -> np.ndarray:
+        """Generalised force (nv,) of `load` at the current posture."""
+        q = np.zeros(self.m.nv)
+        if load is None:
+            return q
+        b = self.c.body_id[load.body]
+        a = self.batch.adr[b]
+        if a >= 0:
+            r = self.d.xmat[b].reshape(3, 3)
+            q[a:a + 3] = load.force
+            q[a + 3:a + 6] = r.T @ load.torque + np.cross(load.point_local, r.T @ load.force)
+        return q
+
     def residual_at(self, qpos: np.ndarray, load: Load | None) -> np.ndarray:
-        """R(q) (nv,), N and N m; leaves self.d at qpos."""
+        """R(q) (nv,), N and N m; leaves self.d at qpos. Soft tissue from `PassiveForces` when its native kernel
+        is available, else from `BatchedForces` (the same laws; faster than the numpy reference)."""
         self.set_posture(qpos)
         self.evaluations += 1
+        if self.forces.backend == "native":
+            soft = self.forces(self.d, muscle_force=self.muscle_force)
+            return self.d.qfrc_inverse - soft - self.load_force(load)
         P, R = self._poses()
         r = self.d.qfrc_inverse - self.batch(P, R, load)[0]
         if self.muscle_force is not None and len(self.c.muscle_tendon):
             r = r - self._muscle()
         return r
 
+    def _pushing(self) -> tuple[np.ndarray, np.ndarray]:
+        """Indices (into data.contact) and constraint rows of the contacts pushing at the current posture."""
+        d = self.d
+        if not d.ncon:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        adr = d.contact.efc_address
+        ok = np.flatnonzero(adr >= 0)
+        ok = ok[d.efc_force[adr[ok]] > 0.0]
+        return ok, adr[ok]
+
     def _active_contacts(self) -> tuple[np.ndarray, dict | None]:
         """Constraint rows and geometry (see BatchedForces.contact_mapping) of the contacts pushing at the current
         posture (frictionless, condim 1; sphere-sphere or sphere-box pairs)."""
-        m, d, mj = self.m, self.d, self.mj
-        rows, desc = [], {k: [] for k in ("bs", "bo", "ls", "lo", "rot", "half", "nloc", "ss", "f")}
-        sphere = mj.mjtGeom.mjGEOM_SPHERE
-        for k in range(d.ncon):
-            con = d.contact[k]
-            i = con.efc_address
-            if i < 0 or d.efc_force[i] <= 0.0:
-                continue
-            g1, g2 = con.geom1, con.geom2
-            gs, go, sign = (g1, g2, -1.0) if m.geom_type[g1] == sphere else (g2, g1, 1.0)  # frame: from g1 to g2
-            rot = np.zeros(9)
-            mj.mju_quat2Mat(rot, m.geom_quat[go])
-            rot = rot.reshape(3, 3)
-            bo = m.geom_bodyid[go]
-            desc["bs"].append(m.geom_bodyid[gs]); desc["bo"].append(bo)
-            desc["ls"].append(m.geom_pos[gs]); desc["lo"].append(m.geom_pos[go])
-            desc["rot"].append(rot); desc["half"].append(m.geom_size[go])
-            desc["nloc"].append((d.xmat[bo].reshape(3, 3) @ rot).T @ (sign * con.frame[:3]))
-            desc["ss"].append(bool(m.geom_type[go] == sphere)); desc["f"].append(d.efc_force[i])
-            rows.append(i)
-        if not rows:
-            return np.zeros(0, dtype=int), None
-        return np.array(rows), {k: np.array(v) for k, v in desc.items()}
+        m, d = self.m, self.d
+        idx, rows = self._pushing()
+        if not len(rows):
+            return rows, None
+        g1, g2 = d.contact.geom1[idx], d.contact.geom2[idx]
+        first = self._sphere[g1]
+        gs, go = np.where(first, g1, g2), np.where(first, g2, g1)
+        sign = np.where(first, -1.0, 1.0)  # the contact frame's normal points from geom1 to geom2
+        bo = m.geom_bodyid[go]
+        rot = self._geom_rot[go]
+        rb = d.xmat[bo].reshape(-1, 3, 3) @ rot
+        nloc = np.einsum("nji,nj->ni", rb, sign[:, None] * d.contact.frame[idx, :3])
+        desc = dict(bs=m.geom_bodyid[gs], bo=bo, ls=m.geom_pos[gs], lo=m.geom_pos[go], rot=rot,
+                    half=m.geom_size[go], nloc=nloc, ss=self._sphere[go], f=d.efc_force[rows])
+        return rows, desc
+
+    def _contact_keys(self) -> np.ndarray:
+        """Sorted keys (geom1 * ngeom + geom2) of the contacts pushing at the current posture."""
+        idx, _ = self._pushing()
+        return np.sort(self.d.contact.geom1[idx] * self.m.ngeom + self.d.contact.geom2[idx])
+
+    def _new_contact_rows(self, keys: np.ndarray) -> np.ndarray:
+        """Constraint rows of pushing contacts whose keys are not in `keys`."""
+        idx, rows = self._pushing()
+        k = self.d.contact.geom1[idx] * self.m.ngeom + self.d.contact.geom2[idx]
+        return rows[~np.isin(k, keys)]
 
     def contact_stiffness(self, rows: np.ndarray | None = None) -> np.ndarray:
         """J^T diag(-df/dr) J (nv, nv) of the pushing contacts at the current posture (material part)."""
@@ -465,19 +503,6 @@ class StaticSolver:
         self.mj.mj_integratePos(self.m, q_new, dx * self.x_scale, 1.0)
         return q_new
 
-    def _contact_keys(self) -> set:
-        """(geom1, geom2) of the contacts pushing at the current posture."""
-        d = self.d
-        return {(int(d.contact.geom1[i]), int(d.contact.geom2[i])) for i in range(d.ncon)
-                if d.contact.efc_address[i] >= 0 and d.efc_force[d.contact.efc_address[i]] > 0}
-
-    def _new_contact_rows(self, keys: set) -> np.ndarray:
-        """Constraint rows of pushing contacts that are not in `keys`."""
-        d = self.d
-        return np.array([d.contact.efc_address[i] for i in range(d.ncon) if d.contact.efc_address[i] >= 0
-                         and d.efc_force[d.contact.efc_address[i]] > 0
-                         and (int(d.contact.geom1[i]), int(d.contact.geom2[i])) not in keys], dtype=int)
-
     def _pair_distances(self) -> np.ndarray:
         """Signed distance (m) of every contact pair at the current posture (kinematics must be current)."""
         m, d = self.m, self.d
@@ -537,14 +562,15 @@ class StaticSolver:
         s = self.x_scale
         q = (qpos_start if qpos_start is not None else self.q_ref).copy()
         r = self.residual_at(q, load)
-        k = kc0 = None
+        k, kc0, fresh = self._k, self._keys, False
         radius = max(self.radius, 1.0)
         it = 0
         while np.max(np.abs(r)) > self.tol and it < max_iter:
             it += 1
             if k is None:
                 k = s[:, None] * self.stiffness(load) * s  # S K S
-                kc0 = self._contact_keys()
+                kc0, fresh = self._contact_keys(), True
+                self.stiffness_evaluations += 1
             g = self.r_scaled = r * s
             dx, lam = self._step(g, k, radius)
             for attempt in range(2):
@@ -572,12 +598,24 @@ class StaticSolver:
                                 rho=rho, accept=accept, nefc=self.d.nefc, imax=int(np.argmax(np.abs(r))),
                                 jmax=int(np.argmax(np.abs(dx))), corrected=lam is not None, attempt=attempt))
             if accept:
-                q, r, k = q_new, r_new, None
+                ratio = res_new / np.max(np.abs(r))
+                keys = self._contact_keys()
+                if (abs(rho - 1.0) > 0.25 or (lam is None and ratio > 0.3)
+                        or len(keys) != len(kc0) or np.any(keys != kc0)):
+                    k = None  # a fresh stiffness at the new posture
+                else:  # Broyden update of the stiffness along the step
+                    y = (r_new - r) * s
+                    k = k + np.outer(y - k @ total, total) / (total @ total)
+                    fresh = False
+                q, r = q_new, r_new
             else:
                 self.set_posture(q)  # back to the accepted posture for the next stiffness
+                if not fresh:
+                    k = None
             if radius < 1e-10:
                 break
         res = float(np.max(np.abs(r)))
+        self._k, self._keys = k, kc0
         self.radius = radius
         if res <= self.tol:
             self.q_ref = q.copy()
@@ -590,6 +628,7 @@ class StaticSolver:
         out = []
         q, f_prev = qpos_start.copy(), 0.0
         self.radius = 1.0
+        self._k = self._keys = None
         for f in fractions:
             f = float(f)
             total, done, span, info = 0, f_prev, f - f_prev, None
