@@ -94,7 +94,7 @@ class BatchedForces:
         import mujoco
 
         m = c.model
-        self.nv = m.nv
+        self.nv, self.nbody = m.nv, m.nbody
         adr = np.full(m.nbody, -1, dtype=int)
         for j in range(m.njnt):
             if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
@@ -102,22 +102,22 @@ class BatchedForces:
         self.adr = adr
         self.free = np.flatnonzero(adr >= 0)
         self.qidx = (adr[self.free][:, None] + np.arange(6)).ravel()  # (nfree*6,) dof of [F, T_local] per body
-        ends: list[int] = []
+        # every material point the laws use: [disc centre on lower, on upper, segment start sites, end sites]
+        pt_body, pt_local = [np.zeros(0, dtype=int)], [np.zeros((0, 3))]
 
-        # discs: ends [upper..., lower...], force at the upper disc centre
         self.nd = len(c.discs)
         if self.nd:
             law = c.disc_law
             self.du, self.dl = np.asarray(c.disc_upper), np.asarray(c.disc_lower)
-            self.pos_u, self.rot_u = np.asarray(c.disc_pos_u), np.asarray(c.disc_rot_u)
-            self.pos_l, self.rot_l = np.asarray(c.disc_pos_l), np.asarray(c.disc_rot_l)
+            self.rot_u, self.rot_l = np.asarray(c.disc_rot_u), np.asarray(c.disc_rot_l)
             self.k = [law.k_ant, law.k_post, law.k_lat, law.k_ten, law.k_comp, law.k_lb, law.k_ar]
             self.flex, self.ext = _Tables(law.flex), _Tables(law.ext)
             self.didx = np.arange(self.nd)
-            ends += list(self.du) + list(self.dl)
+            pt_body += [self.dl, self.du]
+            pt_local += [np.asarray(c.disc_pos_l), np.asarray(c.disc_pos_u)]
 
-        # ligaments: straight segments between consecutive sites, ends [segment starts..., segment ends...]
         self.nl = len(c.ligaments)
+        self.ns = 0
         if self.nl:
             sa_b, sa_p, sb_b, sb_p, seg_lig = [], [], [], [], []
             for j, lg in enumerate(c.ligaments):
@@ -126,19 +126,21 @@ class BatchedForces:
                     sa_b.append(m.site_bodyid[s0]); sa_p.append(m.site_pos[s0].copy())
                     sb_b.append(m.site_bodyid[s1]); sb_p.append(m.site_pos[s1].copy())
                     seg_lig.append(j)
-            self.sa_b, self.sb_b = np.array(sa_b), np.array(sb_b)
-            self.sa_p, self.sb_p = np.array(sa_p), np.array(sb_p)
+            self.ns = len(seg_lig)
             self.seg_lig = np.array(seg_lig)
-            self.seg_to_lig = np.zeros((len(seg_lig), self.nl))
-            self.seg_to_lig[np.arange(len(seg_lig)), self.seg_lig] = 1.0
+            self.seg_to_lig = np.zeros((self.ns, self.nl))
+            self.seg_to_lig[np.arange(self.ns), self.seg_lig] = 1.0
             self.rest = c.lig_law.rest_length.copy()
             self.lig_tables = _Tables(c.lig_law.curves)
             self.lig_curve = c.lig_law.curve_index.copy()
-            ends += list(self.sa_b) + list(self.sb_b)
-
-        self.end_body = np.array(ends, dtype=int)
-        self.incidence = np.zeros((m.nbody, len(ends)))
-        self.incidence[self.end_body, np.arange(len(ends))] = 1.0
+            pt_body += [np.array(sa_b), np.array(sb_b)]
+            pt_local += [np.array(sa_p), np.array(sb_p)]
+        self.pt_body = np.concatenate(pt_body).astype(int)
+        self.pt_local = np.concatenate(pt_local)
+        # force ends (same order as the points, the disc force acting at the upper centre on both bodies)
+        self.end_body = self.pt_body
+        self.incidence = np.zeros((m.nbody, len(self.end_body)))
+        self.incidence[self.end_body, np.arange(len(self.end_body))] = 1.0
 
         # gravity on the free bodies (gravcomp removes it), at the centre of mass
         fb = self.free
@@ -147,49 +149,50 @@ class BatchedForces:
         self.body_id = c.body_id
 
     # ------------------------------------------------------------------------------------- coordinates, laws
-    def coordinates(self, P: np.ndarray, R: np.ndarray) -> dict:
-        """Element coordinates and the geometry the force mapping needs (smooth functions of the poses)."""
-        out = {}
-        if self.nd:
+    def coordinates(self, P: np.ndarray, R: np.ndarray, arm: np.ndarray | None = None) -> dict:
+        """Element coordinates and the geometry the force mapping needs (smooth functions of the poses); `arm`
+        (point - body origin, (B, npoint, 3)) may be given."""
+        if arm is None:
+            arm = np.einsum("bnij,nj->bni", R[:, self.pt_body], self.pt_local)
+        pts = P[:, self.pt_body] + arm
+        out = {"arm": arm}
+        nd, ns = self.nd, self.ns
+        if nd:
             rl = R[:, self.dl] @ self.rot_l
             ru = R[:, self.du] @ self.rot_u
-            pl = P[:, self.dl] + np.einsum("bnij,nj->bni", R[:, self.dl], self.pos_l)
-            pu = P[:, self.du] + np.einsum("bnij,nj->bni", R[:, self.du], self.pos_u)
-            t = np.einsum("bnji,bnj->bni", rl, pu - pl)
+            d = pts[:, nd:2 * nd] - pts[:, :nd]
             rel = np.swapaxes(rl, -1, -2) @ ru
-            a = np.arctan2(rel[..., 0, 2], rel[..., 2, 2])  # intrinsic Y-X'-Z'' (elements.disc.cardan_yxz)
-            b = np.arcsin(np.clip(-rel[..., 1, 2], -1.0, 1.0))
-            cz = np.arctan2(rel[..., 1, 0], rel[..., 1, 1])
-            out.update(rl=rl, pu=pu, disc=np.concatenate([t, np.stack([a, b, cz], axis=-1)], axis=-1))
-        if self.nl:
-            pa = P[:, self.sa_b] + np.einsum("bnij,nj->bni", R[:, self.sa_b], self.sa_p)
-            pb = P[:, self.sb_b] + np.einsum("bnij,nj->bni", R[:, self.sb_b], self.sb_p)
-            v = pb - pa
-            ls = np.sqrt(np.sum(v * v, axis=-1))
-            out.update(pa=pa, pb=pb, v=v, ls=ls, length=ls @ self.seg_to_lig)
+            ang = np.stack([np.arctan2(rel[..., 0, 2], rel[..., 2, 2]),  # intrinsic Y-X'-Z'' (disc.cardan_yxz)
+                            np.arcsin(np.clip(-rel[..., 1, 2], -1.0, 1.0)),
+                            np.arctan2(rel[..., 1, 0], rel[..., 1, 1])], axis=-1)
+            out.update(rl=rl, d=d, disc=np.concatenate([np.einsum("bnji,bnj->bni", rl, d), ang], axis=-1))
+        if ns:
+            v = pts[:, 2 * nd + ns:] - pts[:, 2 * nd:2 * nd + ns]
+            ls = np.sqrt(np.einsum("bni,bni->bn", v, v))
+            out.update(v=v, ls=ls, length=ls @ self.seg_to_lig)
         return out
 
     def laws(self, x: dict, tangent: bool = False):
         """Disc generalised forces (n,6) on (t, Cardan angles) and ligament tensions (n,) of the coordinates in
         `x` (batch row 0 only when `tangent`), and with `tangent` their derivatives (diagonal: (nd,6), (nl,))."""
-        disc = lig = None
-        k_disc = k_lig = None
+        disc = lig = k_disc = k_lig = None
         if self.nd:
             th = x["disc"][:1] if tangent else x["disc"]
             k_ant, k_post, k_lat, k_ten, k_comp, k_lb, k_ar = self.k
             kx = np.where(th[..., 0] >= 0, k_ant, k_post)
             kz = np.where(th[..., 2] >= 0, k_ten, k_comp)
             a = th[..., 3]
-            aa = np.abs(a)
             pos = a >= 0
+            aa = np.abs(a)
             vf, sf = self.flex(aa, self.didx)
             ve, se = self.ext(aa, self.didx)
-            m_fe = np.sign(a) * np.where(pos, vf, ve)
-            disc = -np.stack([kx * th[..., 0], k_lat * th[..., 1], kz * th[..., 2], m_fe, k_lb * th[..., 4],
-                              k_ar * th[..., 5]], axis=-1)
+            kt = np.stack([kx, np.broadcast_to(k_lat, kx.shape), kz, np.zeros_like(kx),
+                           np.broadcast_to(k_lb, kx.shape), np.broadcast_to(k_ar, kx.shape)], axis=-1)
+            disc = -kt * th
+            disc[..., 3] = -np.sign(a) * np.where(pos, vf, ve)
             if tangent:
-                k_disc = -np.stack([kx, np.broadcast_to(k_lat, kx.shape), kz, np.where(pos, sf, se),
-                                    np.broadcast_to(k_lb, kx.shape), np.broadcast_to(k_ar, kx.shape)], axis=-1)[0]
+                kt[..., 3] = np.where(pos, sf, se)
+                k_disc = -kt[0]
         if self.nl:
             d = (x["length"][:1] if tangent else x["length"]) - self.rest
             val, slope = self.lig_tables(d, self.lig_curve)
@@ -199,72 +202,77 @@ class BatchedForces:
                 k_lig = np.where(taut, slope, 0.0)[0]
         return disc, lig, k_disc, k_lig
 
-    def mapping(self, P: np.ndarray, R: np.ndarray, x: dict, disc, lig) -> np.ndarray:
-        """Generalised forces (B, nv) of disc forces `disc` (B or 1, nd, 6) and ligament tensions (B or 1, nl)."""
+    def mapping(self, P: np.ndarray, R: np.ndarray, x: dict, disc, lig, extra=None) -> np.ndarray:
+        """Generalised forces (B, nv) of disc forces `disc` (B or 1, nd, 6), ligament tensions (B or 1, nl) and
+        optional extra point forces `extra` = (force (B,n,3), arm from the body origin (B,n,3), bodies (n,))."""
         nb = P.shape[0]
-        forces, torques, points = [], [], []
-        if self.nd:
-            rl, th = x["rl"], x["disc"]
+        forces, arms, bodies = [], [x["arm"]], [self.end_body]
+        nd = self.nd
+        if nd:
+            # force in the lower disc frame and the moment M = E^-T tau in closed form (E: Cardan axes, disc.cardan_axes)
+            th = x["disc"]
             a, b = th[..., 3], th[..., 4]
-            ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
-            ex, ey, ez = rl[..., :, 0], rl[..., :, 1], rl[..., :, 2]
-            e1 = ey  # Cardan axes in the world (elements.disc.cardan_axes); moment M = E^-T tau
-            e2 = ca[..., None] * ex - sa[..., None] * ez
-            e3 = (sa * cb)[..., None] * ex - sb[..., None] * ey + (ca * cb)[..., None] * ez
-            c23, c31, c12 = _cross(e2, e3), _cross(e3, e1), _cross(e1, e2)
-            det = np.sum(e1 * c23, axis=-1)
-            mom = (disc[..., 3, None] * c23 + disc[..., 4, None] * c31 + disc[..., 5, None] * c12) / det[..., None]
-            f = np.einsum("bnij,bnj->bni", rl, np.broadcast_to(disc[..., :3], rl.shape[:-1]))
-            forces += [f, -f]
-            torques += [mom, -mom]
-            points += [x["pu"], x["pu"]]
-        if self.nl:
+            ca, sa = np.cos(a), np.sin(a)
+            t1, t2 = disc[..., 3], disc[..., 4]
+            u = (disc[..., 5] + np.sin(b) * t1) / np.cos(b)
+            sh = u.shape
+            fm = np.stack([np.broadcast_to(disc[..., 0], sh), np.broadcast_to(disc[..., 1], sh),
+                           np.broadcast_to(disc[..., 2], sh), ca * t2 + sa * u, np.broadcast_to(t1, sh),
+                           ca * u - sa * t2], axis=-1)
+            fm = x["rl"] @ fm.reshape(fm.shape[:-1] + (2, 3)).swapaxes(-1, -2)  # (B, nd, 3, 2): force, moment
+            f, mom = fm[..., 0], fm[..., 1]
+            forces += [-f, f]  # on the lower body, on the upper body (both at the upper centre)
+            arms = [x["arm"].copy()]
+            arms[0][:, :nd] += x["d"]  # lower body: arm to the upper centre
+        if self.ns:
             fs = (lig[:, self.seg_lig] / x["ls"])[..., None] * x["v"]  # on the start site, towards the end site
             forces += [fs, -fs]
-            points += [x["pa"], x["pb"]]
-        out = np.zeros((nb, len(self.free), 6))
-        if forces:
-            fe = np.concatenate(forces, axis=1)
-            te = _cross(np.concatenate(points, axis=1) - P[:, self.end_body], fe)
-            if self.nd:
-                te[:, : 2 * self.nd] += np.concatenate(torques, axis=1)
-            out[..., :3] = (self.incidence @ fe)[:, self.free]
-            out[..., 3:] = np.einsum("bnji,bnj->bni", R[:, self.free], (self.incidence @ te)[:, self.free])
+        inc = self.incidence
+        if extra is not None:
+            forces.append(extra[0])
+            arms.append(extra[1])
+            inc = np.concatenate([inc, np.eye(self.nbody)[:, extra[2]]], axis=1)
+        fe = np.concatenate(forces, axis=1)
+        te = _cross(np.concatenate(arms, axis=1), fe)
+        if nd:
+            te[:, :nd] -= mom
+            te[:, nd:2 * nd] += mom
+        return self._generalized(R, inc @ fe, inc @ te)
+
+    def _generalized(self, R: np.ndarray, fb: np.ndarray, tb: np.ndarray) -> np.ndarray:
+        """Per-body world forces and torques about the origins (B, nbody, 3) -> generalised forces (B, nv)."""
+        nb = R.shape[0]
+        out = np.concatenate([fb[:, self.free], np.einsum("bnji,bnj->bni", R[:, self.free], tb[:, self.free])], axis=-1)
         q = np.zeros((nb, self.nv))
         q[:, self.qidx] = out.reshape(nb, -1)
         return q
 
-    def contact_mapping(self, P: np.ndarray, R: np.ndarray, con: dict) -> np.ndarray:
-        """Generalised forces (B, nv) of contact forces of frozen magnitude con["f"] whose normals move with the
-        bodies as MuJoCo's sphere-sphere and sphere-box collisions define them: the centre line of two spheres;
-        from the closest point of the box (its clamped local coordinates: face, edge or corner) to the sphere
-        centre. +f n on the sphere's body, -f n on the other, both through the sphere centre (the line of action
-        passes through it)."""
-        nb = P.shape[0]
+    def contact_ends(self, P: np.ndarray, R: np.ndarray, con: dict):
+        """Point forces of contacts with frozen magnitudes con["f"] whose normals move with the bodies as MuJoCo's
+        sphere-sphere and sphere-box collisions define them: the centre line of two spheres; from the closest
+        point of the box (its clamped local coordinates: face, edge or corner) to the sphere centre. +f n on the
+        sphere's body, -f n on the other, both through the sphere centre (the line of action passes through it).
+        Returns (force, arm from the body origin, bodies) as `mapping`'s `extra`."""
         bs, bo = con["bs"], con["bo"]
-        cs = P[:, bs] + np.einsum("bnij,nj->bni", R[:, bs], con["ls"])
-        co = P[:, bo] + np.einsum("bnij,nj->bni", R[:, bo], con["lo"])  # other sphere centre, or box centre
-        line = cs - co
-        n_ss = line / np.sqrt(np.sum(line * line, axis=-1, keepdims=True))
+        arm_s = np.einsum("bnij,nj->bni", R[:, bs], con["ls"])
+        cs = P[:, bs] + arm_s
+        line = cs - P[:, bo] - np.einsum("bnij,nj->bni", R[:, bo], con["lo"])  # from the other centre
+        n_ss = line / np.sqrt(np.einsum("bni,bni->bn", line, line))[..., None]
         rb = R[:, bo] @ con["rot"]  # box frame in the world
         loc = np.einsum("bnji,bnj->bni", rb, line)
         out_box = loc - np.clip(loc, -con["half"], con["half"])
-        dist = np.sqrt(np.sum(out_box * out_box, axis=-1, keepdims=True))
+        dist = np.sqrt(np.einsum("bni,bni->bn", out_box, out_box))[..., None]
         n_loc = np.where(dist > 0, out_box / np.where(dist > 0, dist, 1.0), con["nloc"])
-        n_box = np.einsum("bnij,bnj->bni", rb, n_loc)
-        n = np.where(con["ss"][:, None], n_ss, n_box)
+        n = np.where(con["ss"][:, None], n_ss, np.einsum("bnij,bnj->bni", rb, n_loc))
         f = con["f"][:, None] * n
-        fe = np.concatenate([f, -f], axis=1)
-        body = np.concatenate([bs, bo])
-        te = _cross(np.concatenate([cs, cs], axis=1) - P[:, body], fe)
-        inc = np.zeros((P.shape[1], len(body)))
-        inc[body, np.arange(len(body))] = 1.0
-        out = np.zeros((nb, len(self.free), 6))
-        out[..., :3] = (inc @ fe)[:, self.free]
-        out[..., 3:] = np.einsum("bnji,bnj->bni", R[:, self.free], (inc @ te)[:, self.free])
-        q = np.zeros((nb, self.nv))
-        q[:, self.qidx] = out.reshape(nb, -1)
-        return q
+        return (np.concatenate([f, -f], axis=1), np.concatenate([arm_s, cs - P[:, bo]], axis=1),
+                np.concatenate([bs, bo]))
+
+    def contact_mapping(self, P: np.ndarray, R: np.ndarray, con: dict) -> np.ndarray:
+        """Generalised forces (B, nv) of `contact_ends` (equals MuJoCo's qfrc_constraint at the base posture)."""
+        fe, arm, body = self.contact_ends(P, R, con)
+        inc = np.eye(self.nbody)[:, body]
+        return self._generalized(R, inc @ fe, inc @ _cross(arm, fe))
 
     def external(self, P: np.ndarray, R: np.ndarray, load: "Load | None", gravity: bool) -> np.ndarray:
         """Generalised forces (B, nv) of the load and (optionally) gravity."""
@@ -277,9 +285,9 @@ class BatchedForces:
             b = self.body_id[load.body]
             if self.adr[b] >= 0:
                 k = int(np.searchsorted(self.free, b))
-                f_loc = np.einsum("bji,j->bi", R[:, b], load.force)
+                rt = np.swapaxes(R[:, b], -1, -2)
                 out[:, k, :3] += load.force
-                out[:, k, 3:] += np.einsum("bji,j->bi", R[:, b], load.torque) + _cross(load.point_local, f_loc)
+                out[:, k, 3:] += rt @ load.torque + _cross(load.point_local, rt @ load.force)
         q = np.zeros((nb, self.nv))
         q[:, self.qidx] = out.reshape(nb, -1)
         return q
@@ -295,23 +303,30 @@ class BatchedForces:
         """-dQ/dq (nv, nv) at one posture (P0 (1,nbody,3), R0): the element laws' tangents on their current
         branch (a consistent generalised Jacobian at the kinks: tension/compression, slack/taut, table points)
         times the coordinate Jacobians, plus the geometric and external parts by forward differences of smooth
-        functions (coordinates; mapping with the element forces frozen; load and gravity)."""
+        functions (coordinates; mapping with the element and contact forces frozen; load and gravity)."""
         nv = self.nv
         P = np.repeat(P0, nv + 1, axis=0)
         R = np.repeat(R0, nv + 1, axis=0)
-        for b in self.free:
-            a = self.adr[b]
-            P[1 + a + np.arange(3), b, np.arange(3)] += h
-            R[1 + a + 3 + np.arange(3), b] = R0[0, b] @ rot
-        x = self.coordinates(P, R)
+        fb = self.free
+        a = self.adr[fb]
+        rows = 1 + a[:, None] + np.arange(3)
+        P[rows, fb[:, None], np.arange(3)] += h
+        R[rows + 3, fb[:, None]] = R0[0, fb][:, None] @ rot
+        # arms change only on the rows rotating their own body (avoids (B, npoint, 3, 3) temporaries)
+        rp = R0[0, self.pt_body]
+        arm = np.repeat(np.einsum("nij,nj->ni", rp, self.pt_local)[None], nv + 1, axis=0)
+        on = np.flatnonzero(self.adr[self.pt_body] >= 0)  # points on free bodies
+        turned = np.einsum("kij,nj->nki", rot, self.pt_local[on])  # (n, 3 axes, 3)
+        arm[1 + self.adr[self.pt_body[on]][:, None] + 3 + np.arange(3), on[:, None]] = \
+            np.einsum("nij,nkj->nki", rp[on], turned)
+        x = self.coordinates(P, R, arm)
         disc, lig, k_disc, k_lig = self.laws(x, tangent=True)
-        q = self.mapping(P, R, x, disc, lig) + self.external(P, R, load, gravity)
-        if contacts is not None:
-            q += self.contact_mapping(P, R, contacts)  # R = -(soft + load + gravity + J^T f)
-        kmat = -(q[1:] - q[0]).T / h
+        extra = self.contact_ends(P, R, contacts) if contacts is not None else None
+        q = self.mapping(P, R, x, disc, lig, extra) + self.external(P, R, load, gravity)
+        kmat = (q[0] - q[1:]).T / h
         if self.nd:
-            jd = (x["disc"][1:] - x["disc"][0]) / h  # (nv, nd, 6)
-            kmat -= (jd.reshape(nv, -1) * k_disc.ravel()) @ jd.reshape(nv, -1).T
+            jd = ((x["disc"][1:] - x["disc"][0]) / h).reshape(nv, -1)  # (nv, nd*6)
+            kmat -= (jd * k_disc.ravel()) @ jd.T
         if self.nl:
             jl = (x["length"][1:] - x["length"][0]) / h  # (nv, nl)
             kmat += (jl * k_lig) @ jl.T
@@ -600,8 +615,11 @@ class StaticSolver:
             if accept:
                 ratio = res_new / np.max(np.abs(r))
                 keys = self._contact_keys()
-                if (abs(rho - 1.0) > 0.25 or (lam is None and ratio > 0.3)
-                        or len(keys) != len(kc0) or np.any(keys != kc0)):
+                why = ("model" if abs(rho - 1.0) > 0.25 else "slow" if (lam is None and ratio > 0.3) else
+                       "contacts" if (len(keys) != len(kc0) or np.any(keys != kc0)) else "")
+                if self.trace is not None:
+                    self.trace(dict(refresh=why, ratio=ratio, rho=rho))
+                if why:
                     k = None  # a fresh stiffness at the new posture
                 else:  # Broyden update of the stiffness along the step
                     y = (r_new - r) * s
@@ -623,8 +641,9 @@ class StaticSolver:
 
     def solve_path(self, load: Load, fractions: np.ndarray, qpos_start: np.ndarray,
                    max_halvings: int = 8) -> list[tuple[float, np.ndarray, SolverInfo]]:
-        """Equilibria along a load path (fractions of `load`), each warm-started from the previous one. An increment
-        that fails is halved (up to `max_halvings` times) and the path continued from the intermediate equilibria."""
+        """Equilibria along a load path (fractions of `load`), each warm-started from the previous one (and its
+        stiffness). An increment that fails is halved (up to `max_halvings` times) and the path continued from the
+        intermediate equilibria."""
         out = []
         q, f_prev = qpos_start.copy(), 0.0
         self.radius = 1.0
