@@ -1,0 +1,91 @@
+"""Benchmark: quasi-static solver (DESIGN.md section 7 targets: median load step of the full spine <= 10 ms; the
+protocols segments + spine + coupling together <= 10 s on 2 cores). Not a test. Run:
+    python benchmarks/bench_static.py [--spec DIR] [--repeat 3]
+
+Per load step: wall time of `StaticSolver.solve` along the seed's whole-spine paths (C0 fixed, gravity inverted,
+moment on T1, 0.1 N m steps to 1.5 N m then to 10 N m, flexion and extension; and the Panjabi C0-C7 set-up,
+reported separately), each step warm-started from the previous equilibrium as the protocol does. The zero-load
+reference solve is timed on its own. Protocols: wall time of `run_protocol` for each, in one process (spec and
+corridors loaded once, not counted), best of --repeat. Also reports whether every step converged and the worst
+residual (N or N m).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+
+def spine_steps(spec) -> dict[str, list[float]]:
+    from headneck_cli.protocols.common import SetupRunner, make_load
+    from headneck_cli.protocols.spine import PANJABI_MOMENTS, PANJABI_SETUP, SEED_MOMENTS, SEED_SETUP
+
+    out = {}
+    for setup, moments, axes in ((SEED_SETUP, SEED_MOMENTS, ["FLX"]), (PANJABI_SETUP, PANJABI_MOMENTS, ["FLX", "LB", "AR"])):
+        t0 = time.perf_counter()
+        runner = SetupRunner(spec, setup)
+        ref = time.perf_counter() - t0
+        s = runner.solver
+        times, worst, failed = [], runner.ref_info.residual, 0 if runner.ref_info.converged else 1
+        for axis in axes:
+            for sign in (1.0, -1.0):
+                full = make_load(setup, runner.c, axis, 1.0)
+                path = [sign * v for v in moments]
+                t = time.perf_counter()
+                steps = s.solve_path(full, np.array(path[:1]), runner.qref)  # first step (path state reset)
+                times.append(time.perf_counter() - t)
+                q = steps[-1][1]
+                for f in path[1:]:
+                    t = time.perf_counter()
+                    q, info = s.solve(full.scaled(f), q)
+                    times.append(time.perf_counter() - t)
+                    worst = max(worst, info.residual)
+                    failed += not info.converged
+                worst = max(worst, steps[-1][2].residual)
+                failed += not steps[-1][2].converged
+        out[setup.name] = dict(times=times, reference=ref, worst=worst, failed=failed)
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--spec", default=None)
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+
+    from headneck_cli.corridors import load_all
+    from headneck_cli.forces import PassiveForces
+    from headneck_cli.protocols import run_protocol
+    from headneck_cli.protocols.spine import SEED_SETUP
+    from headneck_cli.specs.loader import load_spec
+
+    spec = load_spec(args.spec)
+    corridors = load_all()
+    backend = PassiveForces(SEED_SETUP.compile(spec)).backend
+    print(f"soft-tissue forces in the residual: {backend} PassiveForces (stiffness: numpy BatchedForces)")
+
+    for name, r in spine_steps(spec).items():
+        ms = np.array(r["times"]) * 1e3
+        print(f"{name:14s} load steps {len(ms):3d}: median {np.median(ms):6.1f} ms, mean {ms.mean():6.1f}, p90 "
+              f"{np.percentile(ms, 90):6.1f}, max {ms.max():6.0f}; zero-load reference {r['reference'] * 1e3:.0f} ms; "
+              f"not converged {r['failed']}, worst residual {r['worst']:.1e}")
+
+    best = {}
+    for _ in range(args.repeat):
+        for name in ("segments", "spine", "coupling"):
+            t = time.perf_counter()
+            res = run_protocol(name, spec, corridors)
+            wall = time.perf_counter() - t
+            steps = [st for c in res.cases for st in c.steps]
+            conv = sum(st.solver.converged for st in steps)
+            if name not in best or wall < best[name][0]:
+                best[name] = (wall, conv, len(steps), max(st.solver.residual for st in steps))
+    for name, (wall, conv, n, worst) in best.items():
+        print(f"protocol {name:9s} {wall:6.2f} s  steps converged {conv}/{n}, worst residual {worst:.1e}")
+    print(f"protocols together {sum(v[0] for v in best.values()):.2f} s (best of {args.repeat} each)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,191 @@
+"""Quasi-static equilibrium solver (headneck_cli.solve.static, DESIGN.md section 4).
+
+Tolerances: the solver stops at max |residual| <= 1e-6 N / N m; a displacement is then known to about
+1e-6 / stiffness, i.e. <= 1e-7 m or rad for the segments used here (disc stiffness >= 10 N m/rad, >= 6e4 N/m).
+"""
+
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from headneck_cli.build import build
+from headneck_cli.forces import PassiveForces
+from headneck_cli.protocols.common import SetupRunner, make_load
+from headneck_cli.protocols.segments import SEED_SETUPS
+from headneck_cli.protocols.spine import SEED_MOMENTS, SEED_SETUP
+from headneck_cli.solve.static import BatchedForces, Load, StaticSolver
+from headneck_cli.specs.loader import load_spec
+from headneck_cli.specs.provenance import Table
+
+TOL = 1e-6  # solver tolerance, N or N m
+DISP_TOL = 1e-7  # m or rad (see module docstring)
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return load_spec()
+
+
+def random_posture(c, solver, seed=1, trans=5e-4, rot=0.02):
+    rng = np.random.default_rng(seed)
+    q = c.model.qpos0.copy()
+    dq = rng.normal(size=c.model.nv) * np.where(solver.x_scale > 5e-3, rot, trans)
+    mujoco.mj_integratePos(c.model, q, dq, 1.0)
+    return q
+
+
+# ------------------------------------------------------------------------------------------- force kernel
+def test_batched_forces_equal_the_numpy_reference(spec):
+    c = build(spec, include_muscles=False)  # T1 fixed, 8 free bodies, all discs and ligaments
+    s = StaticSolver(c)
+    ref = PassiveForces(c, native=False)
+    load = Load("C0", np.array([3.0, 1.0, 2.0]), np.array([0.5, -1.0, 0.3]), np.array([0.01, 0.0, 0.02]))
+    for seed in range(3):
+        s.set_posture(random_posture(c, s, seed))
+        P, R = s.d.xpos[None].copy(), s.d.xmat.reshape(1, -1, 3, 3).copy()
+        soft = ref(s.d)
+        assert np.abs(soft).max() > 10.0  # the posture loads the elements
+        np.testing.assert_allclose(s.batch(P, R)[0], soft, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(s.batch(P, R, load)[0] - s.batch(P, R)[0], s.load_force(load), rtol=0, atol=1e-12)
+        # gravity part equals MuJoCo's (bias minus gravity compensation at rest)
+        grav = s.batch(P, R, gravity=True)[0] - s.batch(P, R)[0]
+        np.testing.assert_allclose(grav, -(s.d.qfrc_bias - s.d.qfrc_gravcomp), rtol=0, atol=1e-10)
+
+
+def test_stiffness_matches_central_differences_with_contacts(spec):
+    c = build(spec, include_muscles=False)
+    s = StaticSolver(c)
+    load = Load("C0", np.array([3.0, 1.0, 2.0]), np.array([0.5, -1.0, 0.3]), np.array([0.01, 0.0, 0.02]))
+    q = random_posture(c, s, seed=1)
+    s.residual_at(q, load)
+    assert s.d.nefc >= 5  # facet and upper-cervical contacts pushing
+    k = s.stiffness(load)
+    kfd = np.zeros_like(k)
+    h = 1e-8
+    for j in range(c.model.nv):
+        e = np.zeros(c.model.nv)
+        e[j] = h
+        qp, qm = q.copy(), q.copy()
+        mujoco.mj_integratePos(c.model, qp, e, 1.0)
+        mujoco.mj_integratePos(c.model, qm, -e, 1.0)
+        kfd[:, j] = (s.residual_at(qp, load) - s.residual_at(qm, load)) / (2 * h)
+    assert np.abs(k - kfd).max() <= 1e-5 * np.abs(kfd).max()
+    assert np.abs(k - k.T).max() > 1e-3  # the world-fixed load makes it unsymmetric: not symmetrised away
+
+
+# ------------------------------------------------------------------------------------------- exact answers
+def linear_bushing(spec, k_flex_nm_per_deg=0.5):
+    """C5 on a fixed C6 held by the C5-C6 disc alone (no ligaments, no contacts, no gravity), with a linear
+    flexion/extension table of slope k_flex."""
+    discs = []
+    for d in spec.discs:
+        if d.level == "C5-C6":
+            lin = Table(x=[0.0, 10.0], y=[0.0, 10.0 * k_flex_nm_per_deg], x_unit="deg", y_unit="N m", src=d.flexion.src)
+            d = d.model_copy(update={"flexion": lin, "extension": lin})
+        discs.append(d)
+    tiny = spec.model_copy(update={"discs": discs, "ligaments": [], "contacts": []})
+    return build(tiny, bodies=["C6", "C5"], fixed="C6", gravity=(0.0, 0.0, 0.0), include_muscles=False)
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])  # Cardan FLX (about y), LB (x'), AR (z'')
+@pytest.mark.parametrize("moment", [1.0, -0.5])
+def test_linear_bushing_rotation_is_moment_over_stiffness(spec, axis, moment):
+    c = linear_bushing(spec)
+    law = c.disc_law
+    k = [float(np.degrees(0.5)), float(law.k_lb[0]), float(law.k_ar[0])][axis]  # N m/rad
+    s = StaticSolver(c, tol=TOL)
+    # pure moment along the disc frame's axis (y, x or z of the lower disc frame, in the world)
+    frame = c.rot0["C6"] @ c.disc_rot_l[0]
+    direction = frame[:, [1, 0, 2][axis]]
+    q, info = s.solve(Load("C5", np.zeros(3), moment * direction, np.zeros(3)), c.model.qpos0.copy())
+    assert info.converged and info.residual <= TOL
+    s.set_posture(q)
+    t, ang = PassiveForces(c).disc_coordinates(s.d)
+    expected = np.zeros(3)
+    expected[axis] = moment / k
+    np.testing.assert_allclose(ang[0], expected, rtol=0, atol=2 * TOL / k)
+    np.testing.assert_allclose(t[0], 0.0, atol=1e-9)  # a pure moment: no shear or axial deflection
+
+
+# ------------------------------------------------------------------------------------------- symmetry
+@pytest.mark.parametrize("axis", ["LB", "AR"])
+def test_left_and_right_are_equal_and_opposite(spec, axis):
+    runner = SetupRunner(spec, SEED_SETUPS[1])  # C5-C6, C6 fixed, gravity -z
+    right, sr = runner.run("+", axis, [0.5, 1.0, 1.8])
+    left, sl = runner.run("-", axis, [-0.5, -1.0, -1.8])
+    assert sr.converged and sl.converged
+    for a, b in zip(right.steps, left.steps):
+        p, m = a.displacements["C5-C6"], b.displacements["C5-C6"]
+        assert abs(p[axis]) > 0.01  # main motion (rad)
+        for comp in ("LS", "LB", "AR"):  # odd under the mirror y -> -y
+            assert p[comp] == pytest.approx(-m[comp], abs=DISP_TOL)
+        for comp in ("AS", "TNS", "FLX"):  # even
+            assert p[comp] == pytest.approx(m[comp], abs=DISP_TOL)
+    coupled = "AR" if axis == "LB" else "LB"
+    assert abs(right.steps[-1].displacements["C5-C6"][coupled]) > 1e-3  # the coupling the check relies on exists
+
+
+# ------------------------------------------------------------------------------------------- dynamic cross-check
+def test_dynamic_relaxation_reaches_the_static_answer(spec):
+    """C5-C6 (C6 fixed, gravity -z) under 1 N m flexion: damped dynamics from the initial posture with the same
+    forces (mj_step1 -> PassiveForces with rates + load -> mj_step2) comes to rest at the static equilibrium.
+    At rest |qvel| < 1e-8 leaves a creep of < 1e-8 (the slowest mode decays ~80x per 0.2 s), so the two must
+    agree to DISP_TOL."""
+    setup = SEED_SETUPS[1]
+    c = setup.compile(spec)
+    m = c.model
+    s = StaticSolver(c, tol=TOL)
+    load = make_load(setup, c, "FLX", 1.0)
+    q_static, info = s.solve(load, m.qpos0.copy())
+    assert info.converged
+    forces = PassiveForces(c)
+    d = mujoco.MjData(m)
+    b = c.body_id[load.body]
+    a = s.batch.adr[b]
+    while d.time < 3.0:
+        mujoco.mj_step1(m, d)
+        r = d.xmat[b].reshape(3, 3)
+        qfrc = forces(d, with_rates=True)
+        qfrc[a + 3:a + 6] += r.T @ load.torque  # world-fixed pure moment on C5
+        d.qfrc_applied[:] = qfrc
+        mujoco.mj_step2(m, d)
+        if d.time > 0.1 and np.abs(d.qvel).max() < 1e-8:
+            break
+    assert np.abs(d.qvel).max() < 1e-8, "dynamic relaxation did not come to rest in 3 s"
+    dq = np.zeros(m.nv)
+    mujoco.mj_differentiatePos(m, dq, 1.0, q_static, d.qpos)
+    assert np.abs(dq).max() <= DISP_TOL
+    assert np.abs(s.residual_at(d.qpos, load)).max() < 1e-4  # and the dynamic rest state is an equilibrium
+
+
+# ------------------------------------------------------------------------------------------- paths
+def test_whole_spine_path_converges_at_every_step(spec):
+    runner = SetupRunner(spec, SEED_SETUP)
+    assert runner.ref_info.converged
+    for sign in (1.0, -1.0):
+        case, cs = runner.run("spine", "FLX", [sign * v for v in SEED_MOMENTS])
+        assert cs.converged and cs.residual <= TOL
+        assert all(st.solver.converged and st.solver.residual <= TOL for st in case.steps)
+        flx = [st.displacements["C0-C1"]["FLX"] for st in case.steps]
+        assert all(sign * (b - a) > -DISP_TOL for a, b in zip(flx, flx[1:]))  # monotone with the load
+
+
+def test_same_inputs_give_identical_json(spec):
+    from headneck_cli.corridors import load_all
+    from headneck_cli.protocols import run_protocol
+
+    corridors = load_all()
+    texts = [json.dumps(run_protocol("coupling", spec, corridors).model_dump(mode="json"), sort_keys=True) for _ in range(2)]
+    assert texts[0] == texts[1]
+    assert '"converged": true' in texts[0]
+
+
+def test_batched_forces_without_elements(spec):
+    c = build(spec, bodies=["C1", "C0"], fixed="C1", include_muscles=False)  # ligaments only, no disc
+    bf = BatchedForces(c)
+    assert bf.nd == 0 and bf.nl > 0
+    s = StaticSolver(c)
+    q, info = s.solve(None, c.model.qpos0.copy())
+    assert info.converged
