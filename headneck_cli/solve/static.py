@@ -577,14 +577,16 @@ class StaticSolver:
         s = self.x_scale
         q = (qpos_start if qpos_start is not None else self.q_ref).copy()
         r = self.residual_at(q, load)
-        k, kc0, fresh = self._k, self._keys, False
+        k, kc0, fresh, slow = self._k, self._keys, False, False
+        kcm = s[:, None] * self.contact_stiffness() * s if k is not None else None
         radius = max(self.radius, 1.0)
         it = 0
         while np.max(np.abs(r)) > self.tol and it < max_iter:
             it += 1
             if k is None:
+                kcm = s[:, None] * self.contact_stiffness() * s
                 k = s[:, None] * self.stiffness(load) * s  # S K S
-                kc0, fresh = self._contact_keys(), True
+                kc0, fresh, slow = self._contact_keys(), True, False
                 self.stiffness_evaluations += 1
             g = self.r_scaled = r * s
             dx, lam = self._step(g, k, radius)
@@ -614,17 +616,22 @@ class StaticSolver:
                                 jmax=int(np.argmax(np.abs(dx))), corrected=lam is not None, attempt=attempt))
             if accept:
                 ratio = res_new / np.max(np.abs(r))
+                now_slow = lam is None and ratio > 0.3
                 keys = self._contact_keys()
-                why = ("model" if abs(rho - 1.0) > 0.25 else "slow" if (lam is None and ratio > 0.3) else
+                why = ("model" if abs(rho - 1.0) > 0.25 else "slow" if (now_slow and slow) else
                        "contacts" if (len(keys) != len(kc0) or np.any(keys != kc0)) else "")
                 if self.trace is not None:
                     self.trace(dict(refresh=why, ratio=ratio, rho=rho))
                 if why:
                     k = None  # a fresh stiffness at the new posture
-                else:  # Broyden update of the stiffness along the step
-                    y = (r_new - r) * s
-                    k = k + np.outer(y - k @ total, total) / (total @ total)
-                    fresh = False
+                else:
+                    # contact (material) stiffness recomputed at the new posture (cheap: MuJoCo's constraint data),
+                    # the rest Broyden-updated along the step with the mean contact stiffness taken out
+                    kcm_new = s[:, None] * self.contact_stiffness() * s
+                    y = (r_new - r) * s - 0.5 * (kcm + kcm_new) @ total
+                    k_rest = k - kcm
+                    k = k_rest + np.outer(y - k_rest @ total, total) / (total @ total) + kcm_new
+                    kcm, fresh, slow = kcm_new, False, now_slow
                 q, r = q_new, r_new
             else:
                 self.set_posture(q)  # back to the accepted posture for the next stiffness
