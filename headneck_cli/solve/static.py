@@ -49,6 +49,17 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
                      a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
 
 
+def _mv(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """a @ v over leading (broadcast) dimensions, a (..., 3, 3), v (..., 3) (einsum is slow when one operand
+    broadcasts)."""
+    return a[..., 0] * v[..., 0, None] + a[..., 1] * v[..., 1, None] + a[..., 2] * v[..., 2, None]
+
+
+def _mtv(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """a^T @ v over leading (broadcast) dimensions."""
+    return a[..., 0, :] * v[..., 0, None] + a[..., 1, :] * v[..., 1, None] + a[..., 2, :] * v[..., 2, None]
+
+
 def _rot(axis: int, angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)
     i, j = [(1, 2), (2, 0), (0, 1)][axis]
@@ -153,7 +164,7 @@ class BatchedForces:
         """Element coordinates and the geometry the force mapping needs (smooth functions of the poses); `arm`
         (point - body origin, (B, npoint, 3)) may be given."""
         if arm is None:
-            arm = np.einsum("bnij,nj->bni", R[:, self.pt_body], self.pt_local)
+            arm = _mv(R[:, self.pt_body], self.pt_local)
         pts = P[:, self.pt_body] + arm
         out = {"arm": arm}
         nd, ns = self.nd, self.ns
@@ -215,12 +226,10 @@ class BatchedForces:
             ca, sa = np.cos(a), np.sin(a)
             t1, t2 = disc[..., 3], disc[..., 4]
             u = (disc[..., 5] + np.sin(b) * t1) / np.cos(b)
-            sh = u.shape
-            fm = np.stack([np.broadcast_to(disc[..., 0], sh), np.broadcast_to(disc[..., 1], sh),
-                           np.broadcast_to(disc[..., 2], sh), ca * t2 + sa * u, np.broadcast_to(t1, sh),
-                           ca * u - sa * t2], axis=-1)
-            fm = x["rl"] @ fm.reshape(fm.shape[:-1] + (2, 3)).swapaxes(-1, -2)  # (B, nd, 3, 2): force, moment
-            f, mom = fm[..., 0], fm[..., 1]
+            rl = x["rl"]
+            f = np.einsum("bnij,bnj->bni", rl, np.broadcast_to(disc[..., :3], rl.shape[:-1]))
+            m_loc = np.stack([ca * t2 + sa * u, np.broadcast_to(t1, u.shape), ca * u - sa * t2], axis=-1)
+            mom = np.einsum("bnij,bnj->bni", rl, m_loc)
             forces += [-f, f]  # on the lower body, on the upper body (both at the upper centre)
             arms = [x["arm"].copy()]
             arms[0][:, :nd] += x["d"]  # lower body: arm to the upper centre
@@ -254,16 +263,17 @@ class BatchedForces:
         sphere's body, -f n on the other, both through the sphere centre (the line of action passes through it).
         Returns (force, arm from the body origin, bodies) as `mapping`'s `extra`."""
         bs, bo = con["bs"], con["bo"]
-        arm_s = np.einsum("bnij,nj->bni", R[:, bs], con["ls"])
+        arm_s = _mv(R[:, bs], con["ls"])
         cs = P[:, bs] + arm_s
-        line = cs - P[:, bo] - np.einsum("bnij,nj->bni", R[:, bo], con["lo"])  # from the other centre
+        ro = R[:, bo]
+        line = cs - P[:, bo] - _mv(ro, con["lo"])  # from the other centre
         n_ss = line / np.sqrt(np.einsum("bni,bni->bn", line, line))[..., None]
-        rb = R[:, bo] @ con["rot"]  # box frame in the world
-        loc = np.einsum("bnji,bnj->bni", rb, line)
+        loc = _mtv(con["rot"], np.einsum("bnji,bnj->bni", ro, line))  # in the box frame
         out_box = loc - np.clip(loc, -con["half"], con["half"])
         dist = np.sqrt(np.einsum("bni,bni->bn", out_box, out_box))[..., None]
         n_loc = np.where(dist > 0, out_box / np.where(dist > 0, dist, 1.0), con["nloc"])
-        n = np.where(con["ss"][:, None], n_ss, np.einsum("bnij,bnj->bni", rb, n_loc))
+        n_box = np.einsum("bnij,bnj->bni", ro, _mv(con["rot"], n_loc))
+        n = np.where(con["ss"][:, None], n_ss, n_box)
         f = con["f"][:, None] * n
         return (np.concatenate([f, -f], axis=1), np.concatenate([arm_s, cs - P[:, bo]], axis=1),
                 np.concatenate([bs, bo]))
@@ -280,7 +290,7 @@ class BatchedForces:
         out = np.zeros((nb, len(self.free), 6))
         if gravity:
             out[..., :3] += self.weight
-            out[..., 3:] += _cross(self.com, np.einsum("bnji,nj->bni", R[:, self.free], self.weight))
+            out[..., 3:] += _cross(self.com, _mtv(R[:, self.free], self.weight))
         if load is not None:
             b = self.body_id[load.body]
             if self.adr[b] >= 0:
@@ -398,7 +408,7 @@ class StaticSolver:
         if a >= 0:
             r = self.d.xmat[b].reshape(3, 3)
             q[a:a + 3] = load.force
-            q[a + 3:a + 6] = r.T @ load.torque + np.cross(load.point_local, r.T @ load.force)
+            q[a + 3:a + 6] = r.T @ load.torque + _cross(load.point_local, r.T @ load.force)
         return q
 
     def residual_at(self, qpos: np.ndarray, load: Load | None) -> np.ndarray:
