@@ -75,6 +75,30 @@ def test_stiffness_matches_central_differences_with_contacts(spec):
     assert np.abs(k - k.T).max() > 1e-3  # the world-fixed load makes it unsymmetric: not symmetrised away
 
 
+def test_muscle_tensions_enter_residual_and_stiffness(spec):
+    c = build(spec)  # with the muscle tendons
+    assert len(c.muscle_tendon) > 0
+    tension = np.random.default_rng(0).uniform(0.0, 5.0, len(c.muscle_tendon))
+    s = StaticSolver(c, muscle_force=tension)
+    q = random_posture(c, s, seed=2, trans=2e-4, rot=0.01)
+    s.set_posture(q)
+    P, R = s.d.xpos[None].copy(), s.d.xmat.reshape(1, -1, 3, 3).copy()
+    ref = PassiveForces(c, native=False)(s.d, muscle_force=tension)
+    np.testing.assert_allclose(s.batch(P, R, mus=tension)[0], ref, rtol=0, atol=1e-9)
+    assert np.abs(ref - PassiveForces(c, native=False)(s.d)).max() > 1.0  # the tensions matter here
+    s.residual_at(q, None)
+    k = s.stiffness(None)
+    kfd = np.zeros_like(k)
+    for j in range(c.model.nv):
+        e = np.zeros(c.model.nv)
+        e[j] = 1e-8
+        qp, qm = q.copy(), q.copy()
+        mujoco.mj_integratePos(c.model, qp, e, 1.0)
+        mujoco.mj_integratePos(c.model, qm, -e, 1.0)
+        kfd[:, j] = (s.residual_at(qp, None) - s.residual_at(qm, None)) / 2e-8
+    assert np.abs(k - kfd).max() <= 1e-5 * np.abs(kfd).max()
+
+
 # ------------------------------------------------------------------------------------------- exact answers
 def linear_bushing(spec, k_flex_nm_per_deg=0.5):
     """C5 on a fixed C6 held by the C5-C6 disc alone (no ligaments, no contacts, no gravity), with a linear

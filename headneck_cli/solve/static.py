@@ -1,21 +1,28 @@
 """Quasi-static equilibrium (DESIGN.md section 4).
 
 Residual R(q) = qfrc_inverse(q; qvel = qacc = 0) - Q_soft(q) - Q_load(q): MuJoCo's inverse dynamics (gravity,
-soft contacts, gravity compensation) minus the disc/ligament (and muscle) forces minus the applied load, in N and
-N m per degree of freedom. Converged when max |R| <= tol.
+soft contacts, gravity compensation) minus the disc/ligament (and muscle) forces (`PassiveForces`, its native
+kernel when available) minus the applied world-fixed load, in N and N m per degree of freedom. Converged when
+max |R| <= tol (default 1e-6).
 
-Stiffness K = dR/dq, rebuilt at every accepted iterate from
-* discs, ligaments, gravity and the load: forward differences of `BatchedForces`, which evaluates all nv perturbed
-  postures in one vectorised numpy call (the same laws as `headneck_cli.forces.PassiveForces`, checked in the tests);
-* contacts: J^T diag(-df/dr) J from MuJoCo's constraint data. At qvel = qacc = 0 the soft-contact force of inverse
-  dynamics is f(r) = -D K imp r (r = penetration - margin, D = imp / ((1 - imp) diagA), MuJoCo's solref/solimp
-  model), differentiated in r with diagA held fixed (the small geometric term f dJ/dq is left out).
-The step is a trust-region Newton step on the potential energy in unknowns scaled to 1 mm and 0.01 rad: the
-Newton step when the stiffness is positive definite and the step fits the region, otherwise the exact
-trust-region step from the eigen-decomposition (More-Sorensen). Steps are accepted on the energy change estimated
-by the trapezoidal rule 0.5 (R + R_new) . dq, so neutral zones (slack ligaments, touching contacts: zero
-stiffness) are crossed instead of stalling. Loads are applied along a path with warm starts; a failed increment
-is halved (continuation) before it is given up.
+Stiffness K = dR/dq (`StaticSolver.stiffness`), semi-analytic:
+* discs and ligaments: each law's tangent on its current branch (a consistent generalised Jacobian at the kinks:
+  tension/compression, slack/taut, table points) times the coordinate Jacobians, plus the geometric part (forces
+  frozen); gravity and the load (its stiffness is unsymmetric: world-fixed torques are not conservative). The
+  smooth parts are forward differences of `BatchedForces`, which evaluates all nv perturbed postures in one
+  vectorised numpy call (the same laws as `PassiveForces`, checked in the tests);
+* contacts: J^T diag(-df/dr) J from MuJoCo's constraint data (at qvel = qacc = 0 the inverse-dynamics contact
+  force is f(r) = -D K imp r, r = distance - margin, D = imp / ((1 - imp) diagA), imp(r) from solimp) plus the
+  geometric part of the moving normals (MuJoCo's sphere-sphere and sphere-box definitions).
+Unknowns are scaled to 1 mm and 0.01 rad. The step is the Newton step when it fits the trust region, otherwise
+the trust-region step on the potential energy (eigen-decomposition of the symmetric part, More-Sorensen), followed
+by up to two corrector steps with the same regularisation (stiff curved constraints: contacts, taut ligaments).
+Steps are accepted on the energy change estimated by the trapezoidal rule 0.5 (R + R_new) . dq, so neutral zones
+(slack ligaments, open contacts: zero stiffness) are crossed instead of stalling, or on a residual decrease for
+Newton steps. A rejected step that closes an open contact pair is retried once, cut to where the pair closes. The
+stiffness is carried across iterations and load steps: the contact part is recomputed at every accepted iterate
+(cheap), the rest Broyden-updated, and the whole rebuilt when the quadratic model fails, the contact set changes or
+Newton is slow twice. Along a load path a failed increment is halved (continuation) before it is given up.
 """
 
 from __future__ import annotations
@@ -99,9 +106,10 @@ class BatchedForces:
     and an applied load for a batch of postures in one vectorised call.
 
     Postures are body poses P (B, nbody, 3) and R (B, nbody, 3, 3) (MuJoCo's xpos, xmat); returns generalised
-    forces (B, nv) in MuJoCo's free-joint convention (world force; torque in the body frame)."""
+    forces (B, nv) in MuJoCo's free-joint convention (world force; torque in the body frame). With `muscles`, the
+    muscle tendons are included with given tensions (`mus`)."""
 
-    def __init__(self, c: Compiled):
+    def __init__(self, c: Compiled, muscles: bool = False):
         import mujoco
 
         m = c.model
@@ -127,23 +135,28 @@ class BatchedForces:
             pt_body += [self.dl, self.du]
             pt_local += [np.asarray(c.disc_pos_l), np.asarray(c.disc_pos_u)]
 
+        # straight segments between consecutive sites: ligaments, then (with `muscles`) muscle tendons
         self.nl = len(c.ligaments)
-        self.ns = 0
+        self.nm = len(c.muscles) if muscles else 0
+        paths = [(f"lig_{lg.name}", len(lg.path)) for lg in c.ligaments]
+        paths += [(f"mus_{mu.name}", len(mu.path)) for mu in c.muscles[: self.nm]]
+        sa_b, sa_p, sb_b, sb_p, seg_elem = [], [], [], [], []
+        for j, (name, n) in enumerate(paths):
+            sid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"{name}_{k}") for k in range(n)]
+            for s0, s1 in zip(sid[:-1], sid[1:]):
+                sa_b.append(m.site_bodyid[s0]); sa_p.append(m.site_pos[s0].copy())
+                sb_b.append(m.site_bodyid[s1]); sb_p.append(m.site_pos[s1].copy())
+                seg_elem.append(j)
+        self.ns = len(seg_elem)
+        self.seg_elem = np.array(seg_elem, dtype=int)  # ligament index, then nl + muscle index
+        self.nsl = int(np.sum(self.seg_elem < self.nl))  # ligament segments come first
         if self.nl:
-            sa_b, sa_p, sb_b, sb_p, seg_lig = [], [], [], [], []
-            for j, lg in enumerate(c.ligaments):
-                sid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"lig_{lg.name}_{k}") for k in range(len(lg.path))]
-                for s0, s1 in zip(sid[:-1], sid[1:]):
-                    sa_b.append(m.site_bodyid[s0]); sa_p.append(m.site_pos[s0].copy())
-                    sb_b.append(m.site_bodyid[s1]); sb_p.append(m.site_pos[s1].copy())
-                    seg_lig.append(j)
-            self.ns = len(seg_lig)
-            self.seg_lig = np.array(seg_lig)
-            self.seg_to_lig = np.zeros((self.ns, self.nl))
-            self.seg_to_lig[np.arange(self.ns), self.seg_lig] = 1.0
+            self.seg_to_lig = np.zeros((self.nsl, self.nl))
+            self.seg_to_lig[np.arange(self.nsl), self.seg_elem[: self.nsl]] = 1.0
             self.rest = c.lig_law.rest_length.copy()
             self.lig_tables = _Tables(c.lig_law.curves)
             self.lig_curve = c.lig_law.curve_index.copy()
+        if self.ns:
             pt_body += [np.array(sa_b), np.array(sb_b)]
             pt_local += [np.array(sa_p), np.array(sb_p)]
         self.pt_body = np.concatenate(pt_body).astype(int)
@@ -180,7 +193,9 @@ class BatchedForces:
         if ns:
             v = pts[:, 2 * nd + ns:] - pts[:, 2 * nd:2 * nd + ns]
             ls = np.sqrt(np.einsum("bni,bni->bn", v, v))
-            out.update(v=v, ls=ls, length=ls @ self.seg_to_lig)
+            out.update(v=v, ls=ls)
+            if self.nl:
+                out["length"] = ls[:, : self.nsl] @ self.seg_to_lig
         return out
 
     def laws(self, x: dict, tangent: bool = False):
@@ -213,9 +228,10 @@ class BatchedForces:
                 k_lig = np.where(taut, slope, 0.0)[0]
         return disc, lig, k_disc, k_lig
 
-    def mapping(self, P: np.ndarray, R: np.ndarray, x: dict, disc, lig, extra=None) -> np.ndarray:
-        """Generalised forces (B, nv) of disc forces `disc` (B or 1, nd, 6), ligament tensions (B or 1, nl) and
-        optional extra point forces `extra` = (force (B,n,3), arm from the body origin (B,n,3), bodies (n,))."""
+    def mapping(self, P: np.ndarray, R: np.ndarray, x: dict, disc, lig, extra=None, mus=None) -> np.ndarray:
+        """Generalised forces (B, nv) of disc forces `disc` (B or 1, nd, 6), ligament tensions (B or 1, nl), muscle
+        tensions `mus` (nm,) and optional extra point forces `extra` = (force (B,n,3), arm from the body origin
+        (B,n,3), bodies (n,))."""
         nb = P.shape[0]
         forces, arms, bodies = [], [x["arm"]], [self.end_body]
         nd = self.nd
@@ -234,7 +250,12 @@ class BatchedForces:
             arms = [x["arm"].copy()]
             arms[0][:, :nd] += x["d"]  # lower body: arm to the upper centre
         if self.ns:
-            fs = (lig[:, self.seg_lig] / x["ls"])[..., None] * x["v"]  # on the start site, towards the end site
+            tension = np.zeros((x["ls"].shape[0] if lig is None else lig.shape[0], self.nl + self.nm))
+            if self.nl:
+                tension[:, : self.nl] = lig
+            if self.nm and mus is not None:
+                tension[:, self.nl:] = mus
+            fs = (tension[:, self.seg_elem] / x["ls"])[..., None] * x["v"]  # on the start site, towards the end
             forces += [fs, -fs]
         inc = self.incidence
         if extra is not None:
@@ -302,14 +323,15 @@ class BatchedForces:
         q[:, self.qidx] = out.reshape(nb, -1)
         return q
 
-    def __call__(self, P: np.ndarray, R: np.ndarray, load: "Load | None" = None, gravity: bool = False) -> np.ndarray:
-        """Soft-tissue + load (+ gravity) generalised forces (B, nv)."""
+    def __call__(self, P: np.ndarray, R: np.ndarray, load: "Load | None" = None, gravity: bool = False,
+                 mus: np.ndarray | None = None) -> np.ndarray:
+        """Soft-tissue (+ muscle tensions `mus`) + load (+ gravity) generalised forces (B, nv)."""
         x = self.coordinates(P, R)
         disc, lig, _, _ = self.laws(x)
-        return self.mapping(P, R, x, disc, lig) + self.external(P, R, load, gravity)
+        return self.mapping(P, R, x, disc, lig, mus=mus) + self.external(P, R, load, gravity)
 
     def stiffness(self, P0: np.ndarray, R0: np.ndarray, load: "Load | None", gravity: bool, h: float,
-                  rot: np.ndarray, contacts: dict | None = None) -> np.ndarray:
+                  rot: np.ndarray, contacts: dict | None = None, mus: np.ndarray | None = None) -> np.ndarray:
         """-dQ/dq (nv, nv) at one posture (P0 (1,nbody,3), R0): the element laws' tangents on their current
         branch (a consistent generalised Jacobian at the kinks: tension/compression, slack/taut, table points)
         times the coordinate Jacobians, plus the geometric and external parts by forward differences of smooth
@@ -332,7 +354,7 @@ class BatchedForces:
         x = self.coordinates(P, R, arm)
         disc, lig, k_disc, k_lig = self.laws(x, tangent=True)
         extra = self.contact_ends(P, R, contacts) if contacts is not None else None
-        q = self.mapping(P, R, x, disc, lig, extra) + self.external(P, R, load, gravity)
+        q = self.mapping(P, R, x, disc, lig, extra, mus) + self.external(P, R, load, gravity)
         kmat = (q[0] - q[1:]).T / h
         if self.nd:
             jd = ((x["disc"][1:] - x["disc"][0]) / h).reshape(nv, -1)  # (nv, nd*6)
@@ -344,6 +366,9 @@ class BatchedForces:
 
 
 class StaticSolver:
+    """Equilibria of a compiled set-up under applied loads (see the module docstring). `muscle_force`: constant
+    muscle tendon tensions (N, one per compiled muscle) included in the residual and (geometric) stiffness."""
+
     def __init__(self, c: Compiled, tol: float = 1e-6, muscle_force: np.ndarray | None = None):
         import mujoco
 
@@ -352,7 +377,7 @@ class StaticSolver:
         self.m = c.model
         self.d = mujoco.MjData(self.m)
         self._forces = None
-        self.batch = BatchedForces(c)
+        self.batch = BatchedForces(c, muscles=muscle_force is not None)
         self.tol = tol
         self.muscle_force = muscle_force
         nv = self.m.nv
@@ -388,15 +413,10 @@ class StaticSolver:
 
     @property
     def forces(self) -> PassiveForces:
-        """The reference force function (built on first use: only muscle tensions need it here)."""
+        """The project's force function (built on first use)."""
         if self._forces is None:
             self._forces = PassiveForces(self.c)
         return self._forces
-
-    def _muscle(self) -> np.ndarray:
-        tension = np.zeros(self.forces.ntendon)
-        tension[self.c.muscle_tendon] = self.muscle_force
-        return self.forces.tendon_forces(self.d, tension)
 
     def load_force(self, load: Load | None) -> np.ndarray:
         """Generalised force (nv,) of `load` at the current posture."""
@@ -420,10 +440,7 @@ class StaticSolver:
             soft = self.forces(self.d, muscle_force=self.muscle_force)
             return self.d.qfrc_inverse - soft - self.load_force(load)
         P, R = self._poses()
-        r = self.d.qfrc_inverse - self.batch(P, R, load)[0]
-        if self.muscle_force is not None and len(self.c.muscle_tendon):
-            r = r - self._muscle()
-        return r
+        return self.d.qfrc_inverse - self.batch(P, R, load, mus=self.muscle_force)[0]
 
     def _pushing(self) -> tuple[np.ndarray, np.ndarray]:
         """Indices (into data.contact) and constraint rows of the contacts pushing at the current posture."""
@@ -489,7 +506,8 @@ class StaticSolver:
         """K = dR/dq (nv, nv) at the posture of the last `residual_at` call (see module docstring)."""
         rows, con = self._active_contacts()
         P0, R0 = self._poses()
-        return self.batch.stiffness(P0, R0, load, True, self.h, self._pert_rot, con) + self.contact_stiffness(rows)
+        k = self.batch.stiffness(P0, R0, load, True, self.h, self._pert_rot, con, self.muscle_force)
+        return k + self.contact_stiffness(rows)
 
     # -------------------------------------------------------------------------------------------- solving
     def _step(self, g: np.ndarray, k: np.ndarray, radius: float):
