@@ -486,7 +486,7 @@ class StaticSolver:
         """J^T diag(-df/dr) J (nv, nv) of the pushing contacts at the current posture (material part)."""
         nv, d = self.m.nv, self.d
         if rows is None:
-            rows = np.flatnonzero(d.efc_force[: d.nefc] > 0.0)
+            rows = self._pushing()[1]
         if not len(rows):
             return np.zeros((nv, nv))
         n = d.nefc
