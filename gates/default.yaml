@@ -10,12 +10,9 @@
 # and no value is set just to get green. Entries whose thresholds are still null are placeholders:
 # `headneck check` refuses them (exit 2) until the thresholds are filled from a real `headneck validate all`.
 version: 1
-model_state: "set from headneck validate all on spec_hash 946780b6a28c05ed, 2026-12-13 (mujoco 4.0.1): segments 40/42 cases converged, spine 0/8, coupling 6/7"
-# false for now, with reason: the static solver does not yet converge on every load step (spine: all 8 cases have
-# non-converged steps; segments: the first 0.25 Nm step of the O-C2 cases stalls at ~1e-3 N m; coupling: the 5 N m
-# C0 axial-rotation path). Non-converged steps are flagged per step in the results and listed in the report. The
-# hard Nightingale O-C2 points at 0.5-3.5 Nm come from converged steps. Set to true when the solver converges everywhere.
-require_converged: false
+model_state: "set from headneck validate all on spec_hash 946780b6a28c05ed, 2026-12-13 (mujoco 4.0.1): all load steps converged (segments 42/42 cases, spine 8/8, coupling 7/7); thresholds unchanged after the solver rework (same 7/14, 0.717)"
+# every load step of every protocol must reach the solver tolerance (1e-6 N / N m)
+require_converged: true
 datasets:
   nightingale2007_flexion_extension:
     protocol: segments

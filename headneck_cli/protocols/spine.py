@@ -63,6 +63,9 @@ def run(spec, corridors, progress=lambda msg: None):
                 comparisons.append(compare_curve(x, y, s, case=f"Panjabi C0-C7 +-{s.axis}", level=s.level, max_extrapolation=0.05))
     notes = [
         "Seed set-up: skull fixed, gravity inverted, moment on T1; rotations relative to the zero-moment equilibrium.",
+        "The zero-moment reference of the seed set-up is not the initial posture: under inverted gravity the C1-T1 column "
+        "tips inside the upper-cervical neutral zone until ligaments catch it (C0-C2 about 8 deg of flexion). Extension "
+        "therefore crosses the whole neutral zone in its first 0.1 N m step, flexion does not.",
         "Camacho et al. 1997 curves and Moroney 1988 points (seed Fig. 21) are not available; the seed set-up is reported "
         "without an experimental corridor. Panjabi 2001 is compared in its own set-up (C0-C7, C7 fixed, moment on C0).",
     ]
