@@ -132,27 +132,24 @@ def build(spec: ModelSpec, *, bodies: list[str] | None = None, fixed: str | None
     def local(body: str, p_global) -> np.ndarray:
         return rot0[body].T @ (np.asarray(p_global, dtype=float) - origin[body])
 
-    # ligaments: spatial tendons through sites
-    ligs = [lg for lg in spec.ligaments if _included([s.body for s in lg.path], bset)]
     tendon_xml = []
-    for lg in ligs:
-        sites = []
-        for j, s in enumerate(lg.path):
-            sname = f"lig_{lg.name}_{j}"
-            body_lines[s.body].append(f'<site name="{sname}" pos="{_v(local(s.body, si(s.pos, "length")))}" size="0.0008" group="2" rgba="0.2 0.4 1 1"/>')
-            sites.append(f'<site site="{sname}"/>')
-        tendon_xml.append(f'<spatial name="lig_{lg.name}" width="0.0005" rgba="0.2 0.4 1 1">{"".join(sites)}</spatial>')
 
-    muscles = []
-    if include_muscles:
-        muscles = [m for m in spec.muscles if _included([s.body for s in m.path], bset)]
-        for m in muscles:
-            sites = []
-            for j, s in enumerate(m.path):
-                sname = f"mus_{m.name}_{j}"
-                body_lines[s.body].append(f'<site name="{sname}" pos="{_v(local(s.body, si(s.pos, "length")))}" size="0.0008" group="4" rgba="0.8 0.2 0.2 1"/>')
-                sites.append(f'<site site="{sname}"/>')
-            tendon_xml.append(f'<spatial name="mus_{m.name}" width="0.0007" rgba="0.8 0.2 0.2 1">{"".join(sites)}</spatial>')
+    def add_tendon(prefix: str, name: str, path, group: int, rgba: str, width: float) -> None:
+        """A spatial tendon through one site per path point (sites in their bodies' local frames)."""
+        sites = []
+        for j, s in enumerate(path):
+            sname = f"{prefix}_{name}_{j}"
+            body_lines[s.body].append(f'<site name="{sname}" pos="{_v(local(s.body, si(s.pos, "length")))}" size="0.0008" '
+                                      f'group="{group}" rgba="{rgba}"/>')
+            sites.append(f'<site site="{sname}"/>')
+        tendon_xml.append(f'<spatial name="{prefix}_{name}" width="{width}" rgba="{rgba}">{"".join(sites)}</spatial>')
+
+    ligs = [lg for lg in spec.ligaments if _included([s.body for s in lg.path], bset)]
+    for lg in ligs:
+        add_tendon("lig", lg.name, lg.path, 2, "0.2 0.4 1 1", 0.0005)
+    muscles = [m for m in spec.muscles if _included([s.body for s in m.path], bset)] if include_muscles else []
+    for m in muscles:
+        add_tendon("mus", m.name, m.path, 4, "0.8 0.2 0.2 1", 0.0007)
 
     # contacts: explicit frictionless pairs
     solver = spec.contact_solver

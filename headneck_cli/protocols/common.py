@@ -99,6 +99,25 @@ class SetupRunner:
         return case, solver
 
 
+class CaseLog:
+    """Runs load paths on set-ups and collects the cases and their solver summaries, in order."""
+
+    def __init__(self, progress=lambda msg: None):
+        self.progress = progress
+        self.cases: list[Case] = []
+        self.solver: list[CaseSolver] = []
+
+    def run(self, runner: SetupRunner, case_id: str, axis: str, loads: list[float]) -> Case:
+        self.progress(case_id)
+        case, cs = runner.run(case_id, axis, loads)
+        self.cases.append(case)
+        self.solver.append(cs)
+        return case
+
+    def by_id(self) -> dict[str, Case]:
+        return {c.id: c for c in self.cases}
+
+
 def curve(case: Case, level: str, comp: str) -> tuple[list[float], list[float]]:
     """(load, displacement) along a case including the zero-load start."""
     xs = [0.0] + [st.load for st in case.steps]

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 
-from headneck_cli.protocols.common import Setup, SetupRunner
+from headneck_cli.protocols.common import CaseLog, Setup, SetupRunner
 from headneck_cli.protocols.segments import SEED_SETUPS
 
 ALL = ["T1", "C7", "C6", "C5", "C4", "C3", "C2", "C1", "C0"]
@@ -27,16 +27,12 @@ AR_C0 = [1.0, 2.0, 3.0, 4.0, 5.0]
 def run(spec, corridors, progress=lambda msg: None):
     from headneck_cli.scoring import compare_values
 
-    cases, solver, ratios = [], [], {}
+    log, ratios = CaseLog(progress), {}
     for setup in SEED_SETUPS[:2]:
         runner = SetupRunner(spec, setup)
         lvl = setup.name
         for axis in ("LB", "AR", "FLX"):
-            cid = f"{lvl} +{axis} 1.8 Nm"
-            progress(cid)
-            case, cs = runner.run(cid, axis, SMALL)
-            cases.append(case)
-            solver.append(cs)
+            case = log.run(runner, f"{lvl} +{axis} 1.8 Nm", axis, SMALL)
             d = case.steps[-1].displacements[lvl]
             if axis == "LB":
                 ratios[(lvl, "AR_per_LB")] = abs(d["AR"]) / abs(d["LB"])
@@ -47,10 +43,7 @@ def run(spec, corridors, progress=lambda msg: None):
             else:
                 ratios[(lvl, "AS_per_FLX_mm_per_deg")] = (d["AS"] * 1e3) / math.degrees(d["FLX"])
     runner = SetupRunner(spec, WHOLE)
-    progress("Model C0-T1 +AR 5 Nm")
-    case, cs = runner.run("Model C0-T1 +AR 5 Nm", "AR", AR_C0)
-    cases.append(case)
-    solver.append(cs)
+    log.run(runner, "Model C0-T1 +AR 5 Nm", "AR", AR_C0)
 
     comparisons = []
     lit = corridors.get("literature_quoted_by_seed")
@@ -70,4 +63,4 @@ def run(spec, corridors, progress=lambda msg: None):
         "Mimura et al. 1989 (seed Fig. 22) is not available: the 5 N m axial-rotation case is reported without a corridor.",
     ]
     extra = {"ratios": {f"{lvl} {k}": v for (lvl, k), v in ratios.items()}}
-    return cases, solver, comparisons, notes, extra
+    return log.cases, log.solver, comparisons, notes, extra

@@ -10,7 +10,7 @@ off (isolated specimens without the head's mass).
 
 from __future__ import annotations
 
-from headneck_cli.protocols.common import Setup, SetupRunner, curve
+from headneck_cli.protocols.common import CaseLog, Setup, SetupRunner, curve
 
 G = (0.0, 0.0, -9.81)
 SEED_SETUPS = [
@@ -34,26 +34,18 @@ AXES = ["AS", "LS", "TNS", "LB", "FLX", "AR"]
 def run(spec, corridors, progress=lambda msg: None):
     from headneck_cli.scoring import compare_curve, compare_values
 
-    cases, solver = [], []
+    log = CaseLog(progress)
     for setup in SEED_SETUPS:
         runner = SetupRunner(spec, setup)
         for axis in AXES:
             loads = MOMENTS if axis in ("LB", "FLX", "AR") else FORCES
             for sign, tag in ((1.0, "+"), (-1.0, "-")):
-                cid = f"{setup.name} {tag}{axis}"
-                progress(cid)
-                case, cs = runner.run(cid, axis, [sign * v for v in loads])
-                cases.append(case)
-                solver.append(cs)
+                log.run(runner, f"{setup.name} {tag}{axis}", axis, [sign * v for v in loads])
     for setup in NIGHTINGALE_SETUPS:
         runner = SetupRunner(spec, setup)
         for sign, tag in ((1.0, "flexion"), (-1.0, "extension")):
-            cid = f"{setup.name} {tag}"
-            progress(cid)
-            case, cs = runner.run(cid, "FLX", [sign * v for v in NIGHTINGALE_MOMENTS])
-            cases.append(case)
-            solver.append(cs)
-    by_id = {c.id: c for c in cases}
+            log.run(runner, f"{setup.name} {tag}", "FLX", [sign * v for v in NIGHTINGALE_MOMENTS])
+    by_id = log.by_id()
 
     comparisons = []
     ng = corridors.get("nightingale2007_flexion_extension")
@@ -89,4 +81,4 @@ def run(spec, corridors, progress=lambda msg: None):
         "Nightingale 2007 C4-C5 and C6-C7 calibrated the disc flexion/extension curves (intact curve / 2): their comparison is a "
         "calibration check, not validation. O-C2 is independent validation.",
     ]
-    return cases, solver, comparisons, notes
+    return log.cases, log.solver, comparisons, notes

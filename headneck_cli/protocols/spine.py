@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from headneck_cli.protocols.common import Setup, SetupRunner, curve
+from headneck_cli.protocols.common import CaseLog, Setup, SetupRunner, curve
 
 ALL = ["T1", "C7", "C6", "C5", "C4", "C3", "C2", "C1", "C0"]
 LEVELS = [(ALL[i + 1], ALL[i]) for i in range(8)] + [("C0", "C2")]
@@ -27,23 +27,15 @@ PANJABI_MOMENTS = [0.1, 0.2, 0.33, 0.5, 0.67, 0.85, 1.0]
 def run(spec, corridors, progress=lambda msg: None):
     from headneck_cli.scoring import compare_curve, compare_values
 
-    cases, solver = [], []
+    log = CaseLog(progress)
     runner = SetupRunner(spec, SEED_SETUP)
     for sign, tag in ((1.0, "flexion"), (-1.0, "extension")):
-        cid = f"Spine C0-T1 {tag}"
-        progress(cid)
-        case, cs = runner.run(cid, "FLX", [sign * v for v in SEED_MOMENTS])
-        cases.append(case)
-        solver.append(cs)
+        log.run(runner, f"Spine C0-T1 {tag}", "FLX", [sign * v for v in SEED_MOMENTS])
     runner = SetupRunner(spec, PANJABI_SETUP)
     for axis in ("FLX", "LB", "AR"):
         for sign, tag in ((1.0, "+"), (-1.0, "-")):
-            cid = f"Panjabi C0-C7 {tag}{axis}"
-            progress(cid)
-            case, cs = runner.run(cid, axis, [sign * v for v in PANJABI_MOMENTS])
-            cases.append(case)
-            solver.append(cs)
-    by_id = {c.id: c for c in cases}
+            log.run(runner, f"Panjabi C0-C7 {tag}{axis}", axis, [sign * v for v in PANJABI_MOMENTS])
+    by_id = log.by_id()
 
     def both(axis: str, level: str):
         xp, yp = curve(by_id[f"Panjabi C0-C7 +{axis}"], level, axis)
@@ -69,4 +61,4 @@ def run(spec, corridors, progress=lambda msg: None):
         "Camacho et al. 1997 curves and Moroney 1988 points (seed Fig. 21) are not available; the seed set-up is reported "
         "without an experimental corridor. Panjabi 2001 is compared in its own set-up (C0-C7, C7 fixed, moment on C0).",
     ]
-    return cases, solver, comparisons, notes
+    return log.cases, log.solver, comparisons, notes
