@@ -9,6 +9,7 @@ from headneck_cli.specs.fields import si
 
 
 def model_info(spec_dir: Path | None = None) -> dict:
+    from headneck_cli import native
     from headneck_cli.build import build
     from headneck_cli.specs.loader import load_spec
 
@@ -29,6 +30,6 @@ def model_info(spec_dir: Path | None = None) -> dict:
         "muscles": len(c.muscles),
         "muscle_groups": len({m.group for m in c.muscles}),
         "total_mass_kg": round(moving_mass, 6),
-        "force_backend": __import__("headneck_cli.native", fromlist=["backend"]).backend(),
+        "force_backend": native.backend(),
         "total_mass_note": "sum of Table 1 masses of C7..C0 (T1 is the fixed base; its numerical placeholder mass is excluded)",
     }
