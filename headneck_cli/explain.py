@@ -1,8 +1,9 @@
 """`headneck explain RESULTS CASE [--step N]`: the load-sharing table of one load step (issue 8).
 
 Reads a protocol results JSON (or finds CASE in every *.json of a results folder); never re-runs physics. One block
-per cut (the level across which the shares are taken, head end first), elements largest share first; shares
-sum to 1 over all elements crossing a cut (headneck_cli.solve.sharing); elements with no share (null) come last.
+per cut ('C0|C1': between C0 and C1, head end first), elements largest share first; an element attached more
+than one joint apart (alar: C0-C2) is listed at every cut it crosses, so the shares of a cut sum to 1 over all
+elements crossing it (headneck_cli.solve.sharing); elements with no share (null) come last.
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ def load_sharing(results: Path, case_id: str, step: int | None = None) -> tuple[
         raise HeadneckError(f"must be a step index 0..{n - 1}, got {step}", file=str(path), field="--step")
     if case.elements is None or case.steps[i].elements is None:
         raise HeadneckError(f"case {case_id!r} has no per-element results (re-run the protocol)", file=str(path))
-    rows = case.element_rows(i)
+    rows = case.cut_rows(i)
     rank = {b: k for k, b in enumerate(BODY_ORDER)}
     rows.sort(key=lambda r: (-rank.get(r["cut"], 0), r["moment_share"] is None, -(r["moment_share"] or 0.0), r["name"]))
     st = case.steps[i]
@@ -65,7 +66,8 @@ def render(header: dict, rows: list[dict]) -> str:
     for r in rows:
         if r["cut"] != cut:
             cut = r["cut"]
-            out.append(f"-- cut above {cut}")
+            below = BODY_ORDER[BODY_ORDER.index(cut) - 1] if cut in BODY_ORDER[1:] else "?"
+            out.append(f"-- cut {cut}|{below}")
         share = "" if r["moment_share"] is None else f"{100 * r['moment_share'] + 0.0:.1f}".replace("-0.0", "0.0")
         ratio = "" if r["failure_ratio"] is None else f"{r['failure_ratio']:.2f}"
         out.append(f"{r['cut']:<6} {r['name']:<28} {r['kind']:<9} {share:>8} {r['force_N']:>9.2f} "

@@ -54,6 +54,9 @@ class StepElements(_Model):
     failure_ratio: list[float | None] = Field(description="stretch / failure deflection, or tension / failure force; "
                                                           "null without a failure value")
     failed: list[bool] = Field(description="failed at this step or earlier along the load path")
+    other_cut_shares: dict[str, dict[str, float]] = Field(
+        default_factory=dict, description="elements attached more than one joint apart (C0-C2 ligaments, muscles): "
+                                          "element name -> {cut: share} at the cuts other than its own")
 
 
 class FailedElement(_Model):
@@ -103,9 +106,20 @@ class Case(_Model):
         t, st = self.elements, self.steps[i].elements
         if t is None or st is None:
             return []
-        cols = st.model_dump()
+        cols = st.model_dump(exclude={"other_cut_shares"})
         return [{"name": n, "kind": k, "level": lv, "cut": cu, **{f: cols[f][j] for f in cols}}
                 for j, (n, k, lv, cu) in enumerate(zip(t.names, t.kinds, t.levels, t.cuts))]
+
+    def cut_rows(self, i: int) -> list[dict]:
+        """Rows of step i for every cut each element crosses: `element_rows` plus one row per other cut of an
+        element attached more than one joint apart (its `cut` and `moment_share` those of that cut), so the rows
+        of one cut are every element resisting across it and their shares sum to 1."""
+        rows = self.element_rows(i)
+        if not rows:
+            return rows
+        other = self.steps[i].elements.other_cut_shares
+        by = {r["name"]: r for r in rows}
+        return rows + [{**by[n], "cut": cut, "moment_share": v} for n, cuts in other.items() for cut, v in cuts.items()]
 
 
 class CaseSolver(_Model):

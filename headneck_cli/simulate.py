@@ -42,7 +42,7 @@ def simulate(spec_dir, out_file: Path, duration: float, activate: list[str], gra
     o0, r0 = c.origin["C0"], c.rot0["C0"]
     rows = []
     report = ElementReport(c)
-    frames = {f: [] for f in ElementReport.FIELDS}
+    frames = {f: [] for f in (*ElementReport.FIELDS, "other_cut_shares")}
     for k in range(int(round(duration / 1e-3)) + 1):
         if k:
             sim.step(per_ms)
@@ -52,8 +52,11 @@ def simulate(spec_dir, out_file: Path, duration: float, activate: list[str], gra
         mujoco.mj_forward(c.model, d)  # constraint forces and tendon rates of the current state
         ev = report.evaluate(d, np.array([0.0, 1.0, 0.0]), "moment", lig_history=sim.ligament_history,
                              muscle_force=sim.muscle_force, dynamic=sim.dynamic, with_rates=True)
-        for f in frames:  # 7 significant digits keep the file small (and deterministic)
+        for f in ElementReport.FIELDS:  # 7 significant digits keep the file small (and deterministic)
             frames[f].append([v if v is None or isinstance(v, bool) else float(f"{v:.7g}") for v in ev[f]])
+        oc = ev["other_cut_shares"]
+        frames["other_cut_shares"].append([float(f"{oc[n][cut]:.7g}") if cut in oc.get(n, {}) else None
+                                           for n, cut in report.other_cuts])
     warnings = sim.warnings()
     if warnings:
         raise HeadneckError(f"MuJoCo warnings during the run: {warnings}", field="simulation")
@@ -64,8 +67,11 @@ def simulate(spec_dir, out_file: Path, duration: float, activate: list[str], gra
             "note": "head = C0 origin relative to its initial position; rotation = Y-X'-Z'' angles of C0 relative to its initial orientation (global = T1 frame)",
             "samples": rows,
             "elements": {"names": report.names, "kinds": report.kinds, "levels": report.levels, "cuts": report.cuts,
+                         "other_cuts": [list(x) for x in report.other_cuts],
                          "note": "per-element results at every sample (headneck_cli.solve.sharing): frames[field][sample]"
-                                 "[element]; moment_share about the global y (flexion-extension) axis",
+                                 "[element]; moment_share about the global y (flexion-extension) axis at the element's own cut; "
+                                 "other_cut_shares[sample][k]: the share of element other_cuts[k][0] at cut other_cuts[k][1], the "
+                                 "other cuts crossed by elements attached more than one joint apart",
                          "frames": frames}}
     out_file.parent.mkdir(parents=True, exist_ok=True)
     tmp = out_file.with_suffix(out_file.suffix + ".tmp")

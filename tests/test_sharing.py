@@ -67,10 +67,18 @@ def test_every_cut_of_a_chain_carries_the_load(oc2):
     tot = oc2.element_report.cut_total
     assert tot["C0"] == pytest.approx(1.0, abs=1e-5) and tot["C1"] == pytest.approx(1.0, abs=1e-5)
     rows = case.element_rows(0)
-    # elements spanning C0-C2 (alar, apical, tectorial) report their share at the lower cut (C1-C2)
+    # elements spanning C0-C2 (alar, apical, tectorial) report their own share at the lower cut (C1|C2) ...
     assert {r["cut"] for r in rows if r["level"] == "C0-C2"} == {"C1"}
     assert sum(r["moment_share"] for r in rows if r["cut"] == "C1") == pytest.approx(1.0, abs=1e-6)
-    assert sum(r["moment_share"] for r in rows if r["cut"] == "C0") < 1.0 + 1e-9
+    # ... and resist across C0|C1 too: with their shares there, every cut's shares sum to 1
+    other = case.steps[0].elements.other_cut_shares
+    assert set(other) == {r["name"] for r in rows if r["level"] == "C0-C2"}
+    assert all(set(v) == {"C0"} for v in other.values())
+    every = case.cut_rows(0)
+    for cut in ("C0", "C1"):
+        assert sum(r["moment_share"] for r in every if r["cut"] == cut) == pytest.approx(1.0, abs=1e-6)
+    own_c0 = sum(r["moment_share"] for r in rows if r["cut"] == "C0")
+    assert abs(own_c0 - 1.0) > 1e-3  # the C0-C2 ligaments carry a part of C0|C1 that the own shares miss
 
 
 def test_failure_ratio_and_json_form(spec):
@@ -78,8 +86,9 @@ def test_failure_ratio_and_json_form(spec):
     case, _ = runner.run("C3-C4 +FLX", "FLX", [1.0, 5.0])
     n = len(case.elements.names)
     for st in case.steps:
-        cols = st.elements.model_dump()
+        cols = st.elements.model_dump(exclude={"other_cut_shares"})
         assert all(len(v) == n for v in cols.values())
+        assert st.elements.other_cut_shares == {}  # a motion segment: every element crosses its one cut only
     rows = {r["name"]: r for r in case.element_rows(1)}
     isl = rows["ISL_C3-C4"]
     assert isl["failure_ratio"] == pytest.approx(isl["stretch_m"] / 6.93e-3, rel=1e-9)  # ISL d_fail 6.93 mm (spec)
@@ -195,6 +204,16 @@ def test_simulate_frames_carry_per_element_results(tmp_path):
         assert len(frames) == len(data["samples"]) == 4 and all(len(f) == n for f in frames)
     mus = [i for i, k in enumerate(el["kinds"]) if k == "muscle"]
     assert max(el["frames"]["force_N"][-1][i] for i in mus) > 0  # activated muscles pull
+    # muscles cross several cuts: with their other-cut shares every cut's shares sum to 1
+    other = el["frames"]["other_cut_shares"][-1]
+    assert len(other) == len(el["other_cuts"]) > 50
+    assert {n for n, _ in el["other_cuts"]} <= {el["names"][i] for i in mus} | {"alar_L", "alar_R", "apical", "tectorial_membrane"}
+    total: dict[str, float] = {}
+    for name, cut, v in zip(el["names"], el["cuts"], el["frames"]["moment_share"][-1]):
+        total[cut] = total.get(cut, 0.0) + (v or 0.0)
+    for (name, cut), v in zip(el["other_cuts"], other):
+        total[cut] += v
+    assert len(total) == 8 and all(v == pytest.approx(1.0, abs=1e-5) for v in total.values()), total
 
 
 def test_dynamic_loop_carries_the_ligament_history(spec):

@@ -10,13 +10,17 @@ Definitions (SI; written per step by `results.StepElements`):
   posture); disc: magnitude of the translational deflection (AS, LS, TNS); contact pair: penetration
   (negative = open gap, from MuJoCo's geom distance; with cartilage the rigid pair's gap is measured to the bone
   behind the layer); facet cartilage: its compression (0 when open).
-* moment_share: the element's part of the resisting load across its level. A level 'U-L' is the cut between body U
-  and the next body below it in the chain T1 ... C0 (a muscle's cut lies just above its lowest attachment body).
+* moment_share: the element's part of the resisting load across its level. A level 'U-L' is the cut between body L
+  and the next body above it in the chain T1 ... C0 (a muscle's cut lies just above its lowest attachment body).
+  An element attached to bodies more than one joint apart (alar, apical, tectorial: C0-C2; most muscles) crosses
+  every cut between its lowest and highest body and resists at each of them: `moment_share` is its share at its
+  own (lowest) cut, `other_cut_shares` its shares at the others (element name -> {cut: share}).
   For each element the wrench it exerts on the free side of that cut (the side without the fixed body, which holds
   the loaded body) is taken about the current origin (geometric centre) of the cut's upper body and projected on the
   loaded axis with the sign that makes a resisting element positive: r_i = -(M_i . a) for moment loads,
   r_i = -(F_i . a) for force loads (a = unit vector of the applied load). share_i = r_i / sum_j r_j over every
-  element crossing the same cut, so the shares of a cut sum to 1; an element acting with the load has a negative
+  element crossing the same cut, so the shares of a cut (own and other-cut shares together) sum to 1; an element
+  acting with the load has a negative
   share. Null when the cut's total is (numerically) zero. Without gravity and under a pure moment the cut total
   equals the applied moment (equilibrium; tests/test_sharing.py checks it).
 * failure_ratio: ligaments with `failure_deflection`: stretch / failure deflection; with only `failure_force`:
@@ -56,7 +60,8 @@ class ElementReport:
         self.c = c
         order = [b for b in BODY_ORDER if b in c.body_id]
         self.rank = {b: BODY_ORDER.index(b) for b in order}
-        names, kinds, levels, cuts = [], [], [], []
+        names, kinds, levels, cuts, spans = [], [], [], [], []  # spans: (lowest, highest) BODY_ORDER index
+        span = lambda *bs: (min(BODY_ORDER.index(b) for b in bs), max(BODY_ORDER.index(b) for b in bs))  # noqa: E731
 
         def cut_of_level(level: str) -> str:
             """The cut just above the level's lower body (for 'C0-C2': between C1 and C2)."""
@@ -64,21 +69,26 @@ class ElementReport:
 
         for d in c.discs:
             names.append(f"disc_{d.level}"); kinds.append("disc"); levels.append(d.level); cuts.append(cut_of_level(d.level))
+            spans.append(span(d.upper, d.lower))
         for p in c.cartilages:  # bushing rows after the discs (build.py)
             names.append(f"{p.name}_cartilage"); kinds.append("contact"); levels.append(p.level); cuts.append(cut_of_level(p.level))
+            spans.append(span(*p.level.split("-")))
         self.lig_sites = []
         for lg in c.ligaments:
             names.append(lg.name); kinds.append("ligament"); levels.append(lg.level); cuts.append(cut_of_level(lg.level))
+            spans.append(span(*[s.body for s in lg.path]))
             self.lig_sites.append(np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"lig_{lg.name}_{k}")
                                             for k in range(len(lg.path))], dtype=int))
         for p in c.contacts:
             names.append(p.name); kinds.append("contact"); levels.append(p.level); cuts.append(cut_of_level(p.level))
+            spans.append(span(*p.level.split("-")))
         self.mus_sites = []
         for mu in c.muscles:
             bodies = sorted({s.body for s in mu.path}, key=lambda b: self.rank[b])
             low, top = bodies[0], bodies[-1]
             above = BODY_ORDER[BODY_ORDER.index(low) + 1]
             names.append(mu.name); kinds.append("muscle"); levels.append(f"{top}-{low}"); cuts.append(above)
+            spans.append(span(low, top))
             self.mus_sites.append(np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"mus_{mu.name}_{k}")
                                             for k in range(len(mu.path))], dtype=int))
         self.names, self.kinds, self.levels, self.cuts = names, kinds, levels, cuts
@@ -105,6 +115,12 @@ class ElementReport:
             self.free_side[cut] = mask
         self.cut_body = {cut: c.body_id[cut] for cut in order[1:]}
         self.on_cut = {cut: np.flatnonzero(np.array(cuts) == cut) for cut in order[1:]}  # the elements of each cut
+        # elements crossing a cut that is not their own (attached more than one joint apart)
+        self.also_on_cut = {cut: np.array([i for i, (lo, hi) in enumerate(spans)
+                                           if lo < BODY_ORDER.index(cut) <= hi and cuts[i] != cut], dtype=int)
+                            for cut in order[1:]}
+        # (element name, cut) of every other-cut share, in one fixed order (columnar output: simulate.json)
+        self.other_cuts = [(names[i], cut) for cut in order[1:] for i in self.also_on_cut[cut].tolist()]
         # contact pairs by geom pair (MuJoCo sorts its pairs: matched by name to c.contacts' order)
         index = {p.name: i for i, p in enumerate(c.contacts)}
         self.pair_of, self.pair_geoms = {}, np.zeros((len(c.contacts), 2), dtype=int)
@@ -215,6 +231,7 @@ class ElementReport:
             np.add.at(pull, self.seg_b, -u)
             ends(self.p_elem, self.p_body, p, tension[self.p_elem][:, None] * pull)
         share: list[float | None] = [None] * n
+        other: dict[str, dict[str, float]] = {}
         self.cut_total: dict[str, float] = {}
         if axis is not None and np.linalg.norm(axis) > 0 and e_el:
             a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
@@ -234,5 +251,8 @@ class ElementReport:
                     own = self.on_cut[cut]
                     for i, v in zip(own.tolist(), (r[own] / tot).tolist()):
                         share[i] = v
+                    also = self.also_on_cut[cut]
+                    for i, v in zip(also.tolist(), (r[also] / tot).tolist()):
+                        other.setdefault(self.names[i], {})[cut] = v
         return {"force_N": force.tolist(), "stretch_m": stretch.tolist(),
-                "moment_share": share, "failure_ratio": ratio, "failed": failed}
+                "moment_share": share, "failure_ratio": ratio, "failed": failed, "other_cut_shares": other}

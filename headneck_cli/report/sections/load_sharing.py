@@ -82,7 +82,7 @@ def build(results_dir: Path, figure_dir: Path | None = None) -> dict | None:
     if case.elements is None or not case.steps or case.steps[-1].elements is None:
         return None
     step = case.steps[-1]
-    at_cut = [r for r in case.element_rows(len(case.steps) - 1) if r["cut"] == CUT and r["moment_share"] is not None]
+    at_cut = [r for r in case.cut_rows(len(case.steps) - 1) if r["cut"] == CUT and r["moment_share"] is not None]
     if not at_cut:
         return None
     at_cut.sort(key=lambda r: (-r["moment_share"], r["name"]))
