@@ -9,7 +9,10 @@ The gate file (``headneck_cli/data/gates/default.yaml``, versioned) states, with
   plausibility) and why its quality and independence let it gate;
 * ``known_failing``: hard datasets the shipped model does not yet pass, each with its measured miss. They are
   shown as FAIL but do not fail the gate; one that starts to pass DOES fail it (strict, like xfail-strict), so the
-  list can only shrink. ``headneck check --write-known-failing`` rewrites that block from a run;
+  list can only shrink. Each entry also records its miss size (mean over the points of deviation / tolerance, 1 =
+  on the band's edge); a known miss that grows by more than ``known_miss.max_growth`` fails the gate too, so a
+  dataset the model already misses still sees a model that breaks further (e.g. a re-locked upper neck).
+  ``headneck check --write-known-failing`` rewrites that block from a run;
 * ``invariants``: properties every result must have whatever the data (every load step converged, left/right
   mirror symmetry, main motion monotone and of the load's sign, ipsilateral lower-cervical coupling, no element
   failed below physiological loads).
@@ -95,6 +98,20 @@ class Invariants(_Strict):
     reason: dict[str, str]
 
 
+class KnownMiss(_Strict):
+    """How far a known miss may grow before it is a regression."""
+
+    max_growth: float = Field(gt=0, description="largest rise of the mean deviation / tolerance over the points")
+    reason: str = Field(min_length=10)
+
+
+class KnownFailing(_Strict):
+    """A known_failing entry: the measured miss (text) and its size (mean deviation / tolerance)."""
+
+    miss: str
+    mean_severity: float = Field(ge=0)
+
+
 class Cause(_Strict):
     """A known cause of a miss outside the hard datasets: comparisons whose fields match (e.g. quantity: [rom])."""
 
@@ -109,7 +126,13 @@ class GateFile(_Strict):
     invariants: Invariants
     datasets: dict[str, GateItem]
     likely_causes: list[Cause] = Field(default_factory=list)
-    known_failing: dict[str, str] = Field(default_factory=dict, description="id -> measured miss")
+    known_miss: KnownMiss | None = Field(default=None, description="None: a known miss may grow without limit")
+    known_failing: dict[str, str | KnownFailing] = Field(
+        default_factory=dict, description="id -> measured miss (text; datasets: with its size, see KnownFailing)")
+
+    def recorded_severity(self, ds: str) -> float | None:
+        entry = self.known_failing.get(ds)
+        return entry.mean_severity if isinstance(entry, KnownFailing) else None
 
 
 @dataclass
@@ -131,6 +154,8 @@ class Verdict:
     points: list[PointCheck]
     known_failing: bool
     measured: bool = True
+    recorded_severity: float | None = None  # known_failing: the miss size recorded in the gate file
+    max_growth: float | None = None  # gate file's known_miss.max_growth (None: no limit)
 
     @property
     def n(self) -> int:
@@ -149,9 +174,20 @@ class Verdict:
         return self.measured and self.n > 0 and self.fraction >= self.rule.min_fraction - EPS
 
     @property
+    def mean_severity(self) -> float:
+        """Miss size: mean over the points of deviation / tolerance (1 = on the band's edge; inf: a value missing)."""
+        return sum(p.severity for p in self.points) / self.n if self.n else math.inf
+
+    @property
+    def grew(self) -> bool:
+        """A known miss that grew past the recorded size by more than the allowed growth."""
+        return (self.known_failing and not self.passed and None not in (self.recorded_severity, self.max_growth)
+                and not self.mean_severity <= self.recorded_severity + self.max_growth + EPS)
+
+    @property
     def gate_ok(self) -> bool:
-        """Strict: a known-failing dataset must fail; every other one must pass."""
-        return self.passed != self.known_failing
+        """Strict: a known-failing dataset must fail, by no more than recorded (+ growth); every other one must pass."""
+        return self.passed != self.known_failing and not self.grew
 
     @property
     def worst(self) -> PointCheck | None:
@@ -161,6 +197,8 @@ class Verdict:
     def status(self) -> str:
         if self.passed:
             return "NOW PASSING (remove from known_failing)" if self.known_failing else "ok"
+        if self.grew:
+            return "FAIL (known, grew)"
         return "FAIL (known)" if self.known_failing else "FAIL"
 
     def deciding(self) -> str:
@@ -185,6 +223,10 @@ class Verdict:
     def miss(self) -> str:
         """The measured miss in one line (what known_failing records)."""
         return f"{self.within}/{self.n} within ({self.rule.text()}); " + self.deciding().split("; ", 1)[-1]
+
+    def known_entry(self) -> dict:
+        """What known_failing records for this dataset: the miss and its size."""
+        return {"miss": self.miss(), "mean_severity": round(self.mean_severity, 3)}
 
 
 @dataclass
@@ -327,10 +369,12 @@ def _rated_points(rs: ResultSet, ds: str, item: GateItem, rule: Rule, gate_path:
 def _verdict(rs: ResultSet, ds: str, item: GateItem, gate: GateFile, gate_path: Path) -> Verdict:
     rule = gate.rules[item.rule]
     known = ds in gate.known_failing
+    size = dict(recorded_severity=gate.recorded_severity(ds),
+                max_growth=gate.known_miss.max_growth if gate.known_miss is not None else None)
     if item.protocol not in rs.protocols:
-        return Verdict(ds, item, rule, [], known, measured=False)
+        return Verdict(ds, item, rule, [], known, measured=False, **size)
     if rule.kind == "rating":
-        return Verdict(ds, item, rule, _rated_points(rs, ds, item, rule, gate_path), known)
+        return Verdict(ds, item, rule, _rated_points(rs, ds, item, rule, gate_path), known, **size)
     pts = []
     for c, p in _select(rs, item):
         within, sev, rel = _judge(rule, c, p)
@@ -343,7 +387,7 @@ def _verdict(rs: ResultSet, ds: str, item: GateItem, gate: GateFile, gate_path: 
     if not pts:
         raise HeadneckError(f"selects no compared point in {rs.files[item.protocol].name}", file=str(gate_path),
                             field=f"datasets.{ds}")
-    return Verdict(ds, item, rule, pts, known)
+    return Verdict(ds, item, rule, pts, known, **size)
 
 
 def _unit_levels(displacements: dict) -> list[str]:
@@ -474,6 +518,9 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
             body = f"{v.deciding()} ({v.rule.text()})"
         if v.passed and v.known_failing:
             body += " -- NOW PASSING: remove it from known_failing"
+        if v.grew:
+            body += (f" -- the known miss GREW: mean deviation / tolerance {v.mean_severity:.3g} vs {v.recorded_severity:g} "
+                     f"recorded (allowed growth {v.max_growth:g})")
         lines.append(f"{tag} {v.id}{known}: {body}")
     inv_known = {i.name: f"invariant {i.name}" in gate.known_failing for i in invariants}
     for inv in invariants:
@@ -487,6 +534,10 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
     unexpected += [f"invariant {i.name}" for i in invariants
                    if (i.status == "FAIL") != inv_known[i.name] and i.status != "not assessed"]
     add_known = {v.id: v.miss() for v in verdicts if v.measured and not v.passed and not v.known_failing}
+    # a known miss that grew (fails the gate), or shrank by more than the allowed growth (tighten the record)
+    resize = {v.id: (v.recorded_severity, v.mean_severity) for v in verdicts
+              if v.known_failing and v.measured and not v.passed and v.recorded_severity is not None
+              and v.max_growth is not None and abs(v.mean_severity - v.recorded_severity) > v.max_growth}
     add_known.update({f"invariant {i.name}": _invariant_miss(i) for i in invariants
                       if i.status == "FAIL" and not inv_known[i.name]})
     remove_known = [v.id for v in verdicts if v.passed and v.known_failing]
@@ -494,10 +545,11 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
     failing = sum(1 for v in verdicts if not v.passed)
     n_known = sum(1 for v in verdicts if v.known_failing and not v.passed)
     n_inv_fail = sum(1 for i in invariants if i.status == "FAIL")
-    if add_known or remove_known:
+    if add_known or remove_known or resize:
         lines.append("known_failing is out of date (headneck check --write-known-failing rewrites it):")
         lines += [f"  add    {k}: {m}" for k, m in add_known.items()]
         lines += [f"  remove {k}" for k in remove_known]
+        lines += [f"  {'GREW  ' if new > old else 'shrank'} {k}: miss size {old:g} -> {new:.3g}" for k, (old, new) in resize.items()]
     lines.append(f"{len(invariants)} invariants, {n_inv_fail} failing; {n_known} of the failing datasets are on "
                  f"known_failing; gate {'FAILED' if unexpected else 'passed'}")
     lines.append(f"{len(verdicts)} hard datasets, {failing} failing")
@@ -520,12 +572,12 @@ def write_known_failing(gate_path: Path, outcome: CheckOutcome, spec_hash: str =
     m = re.search(r"^known_failing:.*\Z", text, flags=re.M | re.S)
     if m is None:
         raise HeadneckError("no 'known_failing:' block at the end of the gate file", file=str(gate_path))
-    entries = {v.id: v.miss() for v in outcome.verdicts if v.measured and not v.passed}
+    entries = {v.id: v.known_entry() for v in outcome.verdicts if v.measured and not v.passed}
     entries.update({f"invariant {i.name}": _invariant_miss(i) for i in outcome.invariants if i.status == "FAIL"})
     note = f"  # measured on spec_hash {spec_hash}" if spec_hash else ""
     block = f"known_failing:{note}\n" if entries else f"known_failing: {{}}{note}\n"
-    for k, miss in entries.items():
-        block += f"  {k}: {yaml.safe_dump(miss, default_flow_style=True, width=10_000, allow_unicode=True).strip().removesuffix('...').strip()}\n"
+    for k, miss in entries.items():  # a dataset: {miss, mean_severity}; an invariant: its miss text
+        block += f"  {k}: {yaml.safe_dump(miss, default_flow_style=True, width=10_000, allow_unicode=True, sort_keys=False).strip().removesuffix('...').strip()}\n"
     Path(gate_path).write_text(text[: m.start()] + block, encoding="utf-8")
     return list(entries)
 

@@ -109,6 +109,59 @@ def test_write_known_failing_round_trip(results, tmp_path):
     assert run_check(results, gate, echo=lambda _: None).exit_code == 0
 
 
+def _known_gate(tmp_path: Path, recorded, max_growth=0.25) -> Path:
+    data = yaml.safe_load(GATE.read_text())
+    data["known_miss"] = {"max_growth": max_growth, "reason": "a known miss may not grow (test)"}
+    data.pop("known_failing", None)
+    data["known_failing"] = {"fixture_strength_axial": recorded}  # the last block, as --write-known-failing needs
+    path = tmp_path / "gate_known.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _measured_size(results: Path) -> float:
+    out = run_check(results, GATE, echo=lambda _: None)
+    v = next(v for v in out.verdicts if v.id == "fixture_strength_axial")
+    assert v.known_failing and not v.passed and math.isfinite(v.mean_severity) and v.mean_severity > 1
+    return v.mean_severity
+
+
+@pytest.mark.parametrize("below, exit_code, line", [(0.5, 1, "GREW"), (0.2, 0, None), (-1.0, 0, "shrank")])
+def test_known_miss_may_not_grow(results, tmp_path, below, exit_code, line):
+    """A known-failing dataset whose miss size (mean deviation / tolerance) rose more than max_growth above the
+    recorded size fails the gate; within the growth it passes; a shrunk miss passes and asks for a tighter record."""
+    size = _measured_size(results)
+    gate = _known_gate(tmp_path, {"miss": "old", "mean_severity": round(size - below, 3)})
+    lines = []
+    out = run_check(results, gate, echo=lines.append)
+    assert out.exit_code == exit_code, "\n".join(lines)
+    v = next(v for v in out.verdicts if v.id == "fixture_strength_axial")
+    assert v.grew == (exit_code == 1) and (v.status == "FAIL (known, grew)") == (exit_code == 1)
+    if exit_code:
+        assert out.unexpected == ["fixture_strength_axial"]
+        assert any("the known miss GREW" in x for x in lines if x.startswith("FAIL fixture_strength_axial"))
+    sized = [x.split() for x in lines if "fixture_strength_axial: miss size" in x]
+    assert (line is None and not sized) or (line is not None and sized and sized[0][0] == line)
+
+
+def test_known_miss_without_a_recorded_size_may_grow(results, tmp_path):
+    """A plain-text entry (no size) and a gate without known_miss keep the old rule: any miss passes."""
+    assert run_check(results, _known_gate(tmp_path, "old miss"), echo=lambda _: None).exit_code == 0
+    data = yaml.safe_load(GATE.read_text())
+    data["known_failing"] = {"fixture_strength_axial": {"miss": "old", "mean_severity": 0.0}}
+    gate = tmp_path / "no_rule.yaml"
+    gate.write_text(yaml.safe_dump(data))
+    assert run_check(results, gate, echo=lambda _: None).exit_code == 0
+
+
+def test_written_known_failing_records_the_miss_size(results, tmp_path):
+    gate = _known_gate(tmp_path, "old miss")
+    run_check(results, gate, echo=lambda _: None, write_known=True)
+    entry = load_gate(gate).known_failing["fixture_strength_axial"]
+    assert entry.mean_severity == pytest.approx(_measured_size(results), abs=1e-3) and "within" in entry.miss
+    assert run_check(results, gate, echo=lambda _: None).exit_code == 0
+
+
 def test_rule_from_the_corridor_not_the_model(results, tmp_path):
     """Tightening the rule (k = 0.1 SD) fails datasets the model passed: the rule decides, not the model's numbers."""
     data = yaml.safe_load(GATE.read_text())
@@ -247,6 +300,9 @@ def test_shipped_gate_file_schema():
     for family in ("disc", "facet", "ligament", "upper cervical", "muscle", "whole spine"):
         assert family in covers
     assert all(len(r.reason) >= 10 for r in gate.rules.values())
+    # every known-failing dataset records its miss size, so a known miss cannot grow unseen
+    assert gate.known_miss is not None
+    assert all(gate.recorded_severity(ds) is not None for ds in gate.known_failing if ds in gate.datasets)
 
 
 def test_missing_results_named(tmp_path):

@@ -93,6 +93,35 @@ def _soft_cartilage(spec: Path) -> None:
     _edit(spec, "contacts.yaml", fn)
 
 
+def _taut_capsules(level: str):
+    """The capsules of `level` on the plain lower-cervical CL curve, taut from the initial posture (the slack rule,
+    ligaments.yaml steps 4b / 4b', undone): for C1-C2 the locked upper neck of issue 8 (4 deg of axial rotation)."""
+    def fn(data):
+        cl = data["curves"]["mattucci_CL"]
+        for lig in data["ligaments"]:
+            if lig["type"] == "CL" and lig["level"] == level:
+                lig["curve"] = "mattucci_CL"
+                lig["failure_deflection"]["value"] = cl["x"][-1]
+    return lambda spec: _edit(spec, "ligaments.yaml", fn)
+
+
+def _no_alar(spec: Path) -> None:
+    _edit(spec, "ligaments.yaml", lambda data: data.update(ligaments=[g for g in data["ligaments"] if g["type"] != "alar"]))
+
+
+def _upper_ligaments_x3(spec: Path) -> None:
+    """Every upper-cervical ligament (C0-C1, C1-C2, C0-C2) 3x stiffer, the lower ones unchanged."""
+    def fn(data):
+        for key in {g["curve"] for g in data["ligaments"] if g["level"] in ("C0-C1", "C1-C2", "C0-C2")}:
+            data["curves"][key]["y"] = [v * 3 for v in data["curves"][key]["y"]]
+    _edit(spec, "ligaments.yaml", fn)
+
+
+# Upper-cervical mutants: all six Panjabi upper-cervical datasets are on known_failing, so these are caught by the
+# known-miss growth rule (gate file: known_miss) and, where they reach it, Nightingale O-C2. Measured and NOT caught
+# (2026-12-24): the transverse ligament removed (0.0 % of every pure-moment load, no validated output moves) and the
+# atlanto-odontoid contact removed (every miss size changes by <= 0.34, C0-C1 flexion-extension improves): no hard
+# dataset loads them; an anterior-shear dataset of C1 on C2 would.
 MUTATIONS = {
     "discs_x10": _scale_discs(10.0),
     "discs_x0.1": _scale_discs(0.1),
@@ -104,6 +133,10 @@ MUTATIONS = {
     "muscle_pcsa_x3": _pcsa_x3,
     "left_facets_y_sign_flipped": _left_facets_sign_flip,
     "facet_cartilage_modulus_x0.1": _soft_cartilage,
+    "c1c2_capsules_taut": _taut_capsules("C1-C2"),
+    "c0c1_capsules_taut": _taut_capsules("C0-C1"),
+    "alar_ligaments_removed": _no_alar,
+    "upper_ligaments_x3": _upper_ligaments_x3,
 }
 
 
@@ -120,10 +153,12 @@ def gate_outcome(results: Path):
 
 
 def killers(outcome) -> list[str]:
-    """Hard datasets and invariants NOT on known_failing that fail: what caught the mutation (a known-failing entry
-    that starts to pass also fails the gate, strictly, but does not count as catching the mutation)."""
+    """Hard datasets and invariants NOT on known_failing that fail, and known misses that grew: what caught the
+    mutation (a known-failing entry that starts to pass also fails the gate, strictly, but does not count as catching
+    the mutation)."""
     known = load_gate(paths.DEFAULT_GATE_FILE).known_failing
     ds = [v.id for v in outcome.verdicts if not v.known_failing and not v.passed]
+    ds += [f"{v.id} (known miss grew {v.recorded_severity:g} -> {v.mean_severity:.3g})" for v in outcome.verdicts if v.grew]
     inv = [f"invariant {i.name}" for i in outcome.invariants if i.status == "FAIL" and f"invariant {i.name}" not in known]
     return ds + inv
 

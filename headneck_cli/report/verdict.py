@@ -14,7 +14,7 @@ from headneck_cli.check import GateFile, Rule, _judge, evaluate, load_gate
 from headneck_cli.report.load import ResultSet, describe_point, display_unit, fmt
 
 RATIO_QUANTITIES = {"ratio", "share", "relative_excess"}
-STATUS_CLASS = {"ok": "pass", "FAIL": "fail", "FAIL (known)": "fail"}
+STATUS_CLASS = {"ok": "pass", "FAIL": "fail", "FAIL (known)": "fail", "FAIL (known, grew)": "fail"}
 
 
 def rule_for(c, p, gate: GateFile) -> Rule:

@@ -480,6 +480,17 @@ datasets:
     why: "As extension strength, men: Vasavada 2001 men only."
     likely_cause: "trapezius: 30.9 of 65.1 N m (seed's model: 29 % of 39 = 11.3 N m); without it 34.2 N m. Force and arm (LB 49 mm, HYOID 42) agree with HYOID, whose own F0 give 71 N m by the same rule; the seed's (unpublished) trapezius gives 2.7x less moment. One-side full activation also carries 26 N m of axial rotation; a pure bend of that side gives 28 N m"
 
+# A known miss may not grow: each known_failing dataset records its miss size (mean over its points of deviation /
+# tolerance, the rule's own band as the unit: 1 = on the band's edge). A rise of more than max_growth fails the gate.
+known_miss:
+  max_growth: 0.25
+  reason: >-
+    Without it a dataset on known_failing sees nothing: all six upper-cervical Panjabi datasets are on the list, so a
+    model whose upper neck is locked again (C1-C2 capsules taut, issue 8's 4 deg) passed the gate. A quarter of the
+    band per point on average (for the mean-only rule 7.5 % of the mean or 0.375 deg) is far above the solver's
+    noise (1e-6) and small against such a break (tests/test_mutations.py); a change that worsens a known miss by
+    more is a regression someone accepts in review by rewriting the block, as for a new entry.
+
 # Known causes of misses outside the hard datasets (shown in the report's deviations list)
 likely_causes:
   - match: {quantity: [rom], dataset: [literature_quoted_by_seed, seed_model_results]}
@@ -493,17 +504,17 @@ likely_causes:
 
 # Hard datasets the shipped model does not pass yet, with the measured miss (rewritten by
 # `headneck check --write-known-failing`; keep this block last).
-known_failing:  # measured on spec_hash 6199fba7c850aff1
-  panjabi2001_C0-C1_flexion_extension: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 flexion extension at -0.329 N m [extension]: -9.04 deg vs -19.1 deg, +53 %'
-  panjabi2001_C0-C1_lateral_bending: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 lateral bending at 1.01 N m [right]: 3.47 deg vs 5.86 deg, -41 %'
-  panjabi2001_C0-C1_axial_rotation: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 axial rotation at -1 N m [right]: -9.75 deg vs -4.17 deg, -134 %'
-  panjabi2001_C1-C2_flexion_extension: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 flexion extension at -0.337 N m [extension]: -1.87 deg vs -11.2 deg, +83 %'
-  panjabi2001_C1-C2_lateral_bending: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 lateral bending at 1.01 N m [right]: 6.11 deg vs 3.1 deg, +98 %'
-  panjabi2001_C1-C2_axial_rotation: '3/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 axial rotation at -0.351 N m [right]: -17.6 deg vs -32.7 deg, +46 %'
-  panjabi2001_C2-C3_lateral_bending: '3/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C2-C3 lateral bending at 0.338 N m [right]: 1.72 deg vs 5.11 deg, -66 %'
-  panjabi2001_C3-C4_lateral_bending: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C3-C4 lateral bending at 0.337 N m [right]: 1.7 deg vs 4.31 deg, -61 %'
-  panjabi2001_C4-C5_flexion_extension: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C4-C5 flexion extension at -0.342 N m [extension]: -1.7 deg vs -4.04 deg, +58 %'
-  panjabi2001_C4-C5_lateral_bending: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C4-C5 lateral bending at 0.333 N m [right]: 2.12 deg vs 4.51 deg, -53 %'
-  panjabi2001_C5-C6_flexion_extension: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C5-C6 flexion extension at 0.335 N m [flexion]: 1.32 deg vs 4.38 deg, -70 %'
-  strength_men_axial_rotation: '0/1 within (>= 80 % of points within 2 SD); worst about T1 isometric strength:vasavada men [axial_rotation]: 31.6 N m vs 15 ± 4 N m, +111 %'
-  strength_men_lateral_bending: '0/1 within (>= 80 % of points within 2 SD); worst about T1 isometric strength:vasavada men [lateral_bending]: 65.1 N m vs 36 ± 8 N m, +81 %'
+known_failing:  # measured on spec_hash fa7add8aeb09297e
+  panjabi2001_C0-C1_flexion_extension: {miss: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 flexion extension at -0.329 N m [extension]: -9.04 deg vs -19.1 deg, +53 %', mean_severity: 0.742}
+  panjabi2001_C0-C1_lateral_bending: {miss: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 lateral bending at 1.01 N m [right]: 3.47 deg vs 5.86 deg, -41 %', mean_severity: 0.68}
+  panjabi2001_C0-C1_axial_rotation: {miss: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C0-C1 axial rotation at -1 N m [right]: -9.75 deg vs -4.17 deg, -134 %', mean_severity: 3.034}
+  panjabi2001_C1-C2_flexion_extension: {miss: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 flexion extension at -0.337 N m [extension]: -1.87 deg vs -11.2 deg, +83 %', mean_severity: 1.834}
+  panjabi2001_C1-C2_lateral_bending: {miss: '0/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 lateral bending at 1.01 N m [right]: 6.11 deg vs 3.1 deg, +98 %', mean_severity: 1.608}
+  panjabi2001_C1-C2_axial_rotation: {miss: '3/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C1-C2 axial rotation at -0.351 N m [right]: -17.6 deg vs -32.7 deg, +46 %', mean_severity: 0.842}
+  panjabi2001_C2-C3_lateral_bending: {miss: '3/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C2-C3 lateral bending at 0.338 N m [right]: 1.72 deg vs 5.11 deg, -66 %', mean_severity: 1.133}
+  panjabi2001_C3-C4_lateral_bending: {miss: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C3-C4 lateral bending at 0.337 N m [right]: 1.7 deg vs 4.31 deg, -61 %', mean_severity: 1.131}
+  panjabi2001_C4-C5_flexion_extension: {miss: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C4-C5 flexion extension at -0.342 N m [extension]: -1.7 deg vs -4.04 deg, +58 %', mean_severity: 1.114}
+  panjabi2001_C4-C5_lateral_bending: {miss: '4/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C4-C5 lateral bending at 0.333 N m [right]: 2.12 deg vs 4.51 deg, -53 %', mean_severity: 0.826}
+  panjabi2001_C5-C6_flexion_extension: {miss: '2/6 within (>= 80 % of points within max(30 %, 1.5 deg) of the mean); worst C5-C6 flexion extension at 0.335 N m [flexion]: 1.32 deg vs 4.38 deg, -70 %', mean_severity: 1.378}
+  strength_men_axial_rotation: {miss: '0/1 within (>= 80 % of points within 2 SD); worst about T1 isometric strength:vasavada men [axial_rotation]: 31.6 N m vs 15 ± 4 N m, +111 %', mean_severity: 2.075}
+  strength_men_lateral_bending: {miss: '0/1 within (>= 80 % of points within 2 SD); worst about T1 isometric strength:vasavada men [lateral_bending]: 65.1 N m vs 36 ± 8 N m, +81 %', mean_severity: 1.822}
