@@ -74,9 +74,13 @@ def main() -> None:
 
     spec = load_spec(args.spec)
     corridors = load_all()
-    backend = PassiveForces(SEED_SETUP.compile(spec)).backend
+    c = SEED_SETUP.compile(spec)
+    forces = PassiveForces(c)
+    from headneck_cli.solve.static import BatchedForces
+
+    rows = "native (hn_static_batch)" if BatchedForces(c, forces=forces)._rows is not None else "numpy"
     print(f"clock: {args.clock}")
-    print(f"soft-tissue forces in the residual: {backend} PassiveForces (stiffness: numpy BatchedForces)")
+    print(f"soft-tissue forces in the residual: {forces.backend} PassiveForces; stiffness rows: {rows} BatchedForces")
 
     for name, r in spine_steps(spec).items():
         ms = np.array(r["times"]) * 1e3
