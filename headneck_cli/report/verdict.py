@@ -164,6 +164,7 @@ def build_verdict(rs: ResultSet, gate_path: Path) -> dict:
                 "gate_detail": "", "n_hard": 0, "n_pass": 0, "n_fail": 0, "n_known": 0, "unexpected": [],
                 "intended_use": gate.intended_use[:5], "rules": [{"name": k, "text": r.text(), "reason": r.reason}
                                                               for k, r in gate.rules.items()],
+                "known_miss_growth": None,
                 "deviations": exp, "seed_deviations": seed, "gate_file": gate_path.name}
     gated = {}
     for v in outcome.verdicts:
@@ -190,6 +191,7 @@ def build_verdict(rs: ResultSet, gate_path: Path) -> dict:
         "unexpected": outcome.unexpected,
         "intended_use": gate.intended_use[:5],
         "rules": [{"name": k, "text": r.text(), "reason": r.reason} for k, r in gate.rules.items()],
+        "known_miss_growth": gate.known_miss.max_growth if gate.known_miss is not None else None,
         "deviations": exp, "seed_deviations": seed,
         "gate_file": gate_path.name, "error": "",
     }
