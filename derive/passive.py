@@ -978,7 +978,14 @@ def contacts(src: Path) -> dict:
                     "area": q(round(float(np.pi * (d * 1e3) ** 2 / 4), 2), "mm^2", "facet_cartilage_area")}
 
     d_up = width("C2", "superior")
-    # atlanto-axial lateral joints: two convex caps
+    # atlanto-axial lateral joints: two convex caps, rigid (the seed's). Measured, NOT shipped (issue 8, 2026-12-24):
+    # the lower facets' cartilage layer on these caps (k = E A / t = 117 N/mm, A = pi d_up^2 / 4 = 175.6 mm^2, t and E
+    # as the lower facets; evaluated exactly as a compression-only strut between the two sphere centres, rigid caps
+    # 1.14 mm behind the surface; a throwaway patch, not kept): Panjabi 45/63 (shipped 44; C1-C2 extension -3.2 ->
+    # -5.5 deg, ref -12.1), but Nightingale O-C2 14/14 -> 9/14, C1-C2 lateral bending 6.1 -> 6.7 deg (ref 3.1) and one
+    # spine step unconverged. The two other experiments of that day, not shipped either: the bushing form of the layer
+    # (tangent-plane gap, wrong for two caps: spurious compression of ~0.9 mm at 20 deg of rotation) and the C1-C2
+    # capsule slack rule applied to the atlanto-axial membranes (C1-C2 flexion 8.3 -> 23.0 deg, ref 12.2; O-C2 6/14).
     c2s, n2s = facet("C2", "superior")
     c1i = to_seed(src, "C1", barrett_landmark(src, "C1", "inferior articular surface"))
     R = (d_up * d_up / 4 + h * h) / (2 * h)
