@@ -60,8 +60,12 @@ class ElementReport:
         self.c = c
         order = [b for b in BODY_ORDER if b in c.body_id]
         self.rank = {b: BODY_ORDER.index(b) for b in order}
-        names, kinds, levels, cuts, spans = [], [], [], [], []  # spans: (lowest, highest) BODY_ORDER index
-        span = lambda *bs: (min(BODY_ORDER.index(b) for b in bs), max(BODY_ORDER.index(b) for b in bs))  # noqa: E731
+        names, kinds, levels, cuts, spans = [], [], [], [], []
+
+        def span(*bodies: str) -> tuple[int, int]:
+            """(lowest, highest) BODY_ORDER index of an element's bodies: it crosses every cut in between."""
+            ranks = [BODY_ORDER.index(b) for b in bodies]
+            return min(ranks), max(ranks)
 
         def cut_of_level(level: str) -> str:
             """The cut just above the level's lower body (for 'C0-C2': between C1 and C2)."""
