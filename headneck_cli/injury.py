@@ -60,42 +60,32 @@ def nic(t: np.ndarray, a_rel_x: np.ndarray, retraction_x: np.ndarray) -> dict:
                           "max from 0 to the largest head-T1 retraction", "source": "Bostrom et al. 1996 (bostrom1996), quoted, SECONDARY"}
 
 
-def element_failure(t: np.ndarray, ligaments, force: np.ndarray, stretch: np.ndarray) -> list[dict]:
-    """Per ligament: peak force, peak stretch, failure ratio = max(stretch / d_fail, force / F_fail) over the run
-    (null when the spec gives neither), failed = ratio >= 1 (the law is not cut at failure: the run continues)."""
-    from headneck_cli.specs.fields import si
-
+def element_failure(t: np.ndarray, ligaments, law, force: np.ndarray, stretch: np.ndarray) -> list[dict]:
+    """Per ligament: peak force (damping included), peak stretch, failure ratio = peak stretch / d_fail and failed =
+    ratio >= 1, with d_fail the ligament law's failure deflection (elements/ligament.py `LigamentLaw`: the spec's
+    failure deflection, or where it gives only a failure force, the deflection at which the curve reaches it), the
+    criterion of the law itself and of the static per-element results (solve/sharing.py). Null without a failure
+    value. The impact run is elastic (no failure history: the run continues past the read-out's failure)."""
+    r_all = failure_ratio_series(law, stretch)
     rows = []
     for j, lg in enumerate(ligaments):
-        ratios = []
-        if lg.failure_deflection is not None:
-            ratios.append(stretch[:, j] / si(lg.failure_deflection, "length"))
-        if lg.failure_force is not None:
-            ratios.append(force[:, j] / si(lg.failure_force, "force"))
-        r = np.max(ratios, axis=0) if ratios else None
+        r = None if np.all(np.isnan(r_all[:, j])) else r_all[:, j]
         i = int(np.argmax(r)) if r is not None else int(np.argmax(force[:, j]))
         rows.append({"element": lg.name, "family": "ligament", "type": lg.type, "level": lg.level,
                      "peak_force_N": float(force[:, j].max()), "peak_stretch_m": float(stretch[:, j].max()),
                      "failure_ratio": None if r is None else float(r[i]), "time_s": float(t[i]),
                      "failed": bool(r is not None and r[i] >= 1.0),
-                     "criterion": ("max(stretch/d_fail, force/F_fail)" if ratios else "no failure value in the spec")})
+                     "criterion": "stretch / d_fail (the ligament law's failure deflection)" if r is not None
+                     else "no failure value in the spec"})
     return rows
 
 
-def failure_ratio_series(ligaments, force: np.ndarray, stretch: np.ndarray) -> np.ndarray:
-    """(n_samples, n_ligaments) failure ratio over time (NaN where the spec gives no failure value)."""
-    from headneck_cli.specs.fields import si
-
-    out = np.full(stretch.shape, np.nan)
-    for j, lg in enumerate(ligaments):
-        parts = []
-        if lg.failure_deflection is not None:
-            parts.append(stretch[:, j] / si(lg.failure_deflection, "length"))
-        if lg.failure_force is not None:
-            parts.append(force[:, j] / si(lg.failure_force, "force"))
-        if parts:
-            out[:, j] = np.max(parts, axis=0)
-    return out
+def failure_ratio_series(law, stretch: np.ndarray) -> np.ndarray:
+    """(n_samples, n_ligaments) stretch / the law's failure deflection over time (NaN where the spec gives no
+    failure value: d_fail = inf)."""
+    d_fail = np.asarray(law.failure_deflection, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.where(np.isfinite(d_fail), stretch / np.where(np.isfinite(d_fail), d_fail, 1.0), np.nan)
 
 
 def disc_failure(discs, coord: np.ndarray) -> list[dict]:

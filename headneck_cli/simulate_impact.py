@@ -117,7 +117,7 @@ def simulate_impact(spec_dir, pulse: Path, out_dir_fn, activation: str = "passiv
     t = out["time"]
     inj = {"Nij": nij(t, out["upper_neck_force"][:, 2], out["upper_neck_moment"][:, 1]),
            "NIC": nic(t, out["frame_acc"][:, 0] - out["oc_acc_T1"][:, 0], out["head_T1_disp"][:, 0]),
-           "ligaments": element_failure(t, r.c.ligaments, out["lig_force"], out["lig_stretch"]),
+           "ligaments": element_failure(t, r.c.ligaments, r.c.lig_law, out["lig_force"], out["lig_stretch"]),
            "discs": disc_failure(r.c.discs, out["disc_coord"])}
     if kind == "kinematics":
         inj["NIC"]["note"] = "a_rel uses the frame's acceleration as T1's (T1's own motion in the frame is not added)"

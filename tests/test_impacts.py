@@ -77,6 +77,29 @@ def _cli(*args, tmp_path):
                           capture_output=True, text=True)
 
 
+def test_impact_failure_read_out_is_the_ligament_laws_criterion(spec):
+    """The impact read-out fails a ligament where the law does (stretch past its failure deflection), as the static
+    per-element results do; a damped force above the quasi-static strength alone is not a failure."""
+    from headneck_cli.build import build
+    from headneck_cli.injury import element_failure, failure_ratio_series
+
+    c = build(spec, bodies=["C4", "C3"], fixed="C4", gravity=(0.0, 0.0, 0.0), contact_mode="dynamic")
+    law = c.lig_law
+    i = next(j for j, lg in enumerate(c.ligaments) if lg.name == "ISL_C3-C4")
+    d_fail = law.failure_deflection[i]
+    stretch = np.zeros((3, len(c.ligaments)))
+    force = np.zeros_like(stretch)
+    stretch[:, i] = [0.5 * d_fail, 0.9 * d_fail, 0.8 * d_fail]
+    force[:, i] = [10.0, 5e3, 10.0]  # far above the ISL strength (damping), below d_fail
+    rows = {r["element"]: r for r in element_failure(np.arange(3.0), c.ligaments, law, force, stretch)}
+    assert rows["ISL_C3-C4"]["failure_ratio"] == pytest.approx(0.9) and not rows["ISL_C3-C4"]["failed"]
+    assert rows["ISL_C3-C4"]["peak_force_N"] == 5e3
+    stretch[1, i] = 1.2 * d_fail
+    rows = {r["element"]: r for r in element_failure(np.arange(3.0), c.ligaments, law, force, stretch)}
+    assert rows["ISL_C3-C4"]["failed"] and bool(law.failed(np.array(stretch[:, :].max(axis=0)))[i])
+    assert np.allclose(failure_ratio_series(law, stretch)[:, i], stretch[:, i] / d_fail)
+
+
 def test_simulate_impact_cli_user_pulse(tmp_path):
     p = tmp_path / "pulse.csv"
     p.write_text("# rear-like pulse\ntime_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0\n0.005,30,0,0\n0.02,30,0,0\n")

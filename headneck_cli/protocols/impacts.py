@@ -231,10 +231,10 @@ def run_unit(spec, cid: str, progress=lambda msg: None, durations: dict | None =
     t = out["time"]
     levels = [lv for lv, _, _ in _levels(r)]
     histories = {f"{cid}/{k}": v for k, v in out.items()}
-    histories[f"{cid}/lig_failure_ratio"] = failure_ratio_series(r.c.ligaments, out["lig_force"], out["lig_stretch"])
+    histories[f"{cid}/lig_failure_ratio"] = failure_ratio_series(r.c.lig_law, out["lig_stretch"])
     un_f, un_m = out["upper_neck_force"], out["upper_neck_moment"]
     inj = {"Nij": nij(t, un_f[:, 2], un_m[:, 1]),
-           "ligaments": element_failure(t, r.c.ligaments, out["lig_force"], out["lig_stretch"]),
+           "ligaments": element_failure(t, r.c.ligaments, r.c.lig_law, out["lig_force"], out["lig_stretch"]),
            "discs": disc_failure(r.c.discs, out["disc_coord"])}
     if kind == "rear":
         a_rel = out["frame_acc"][:, 0] - out["oc_acc_T1"][:, 0]
@@ -317,6 +317,18 @@ def run(spec, corridors=None, progress=lambda msg: None, quick: bool = False, du
         "No open lateral volunteer dataset exists (sources README, known gap 5): the lateral case is PMHS only.",
         "Kang 2018 and Stemper 2004 pulses are SAFER simulation boundary curves (SECONDARY); their rating is soft.",
     ]
+    frontal = {cid: c for cid, c in info.items() if c["dataset"] == "nbdl_frontal_15g"}
+    if frontal:  # living volunteers: a read-out of ligament failure there is a model over-prediction to state
+        past = sorted({e for c in frontal.values() for e in c["failed_elements"]})
+        worst = max((c["max_ligament_failure_ratio"] or 0.0) for c in frontal.values())
+        notes.append(
+            f"NBDL 15 g frontal runs are tests of living volunteers (inference: an exposure meant to stay below injury); "
+            f"in {sum(bool(c['failed_elements']) for c in frontal.values())} of {len(frontal)} runs the model puts "
+            f"ligaments past their failure deflection ({min(len(c['failed_elements']) for c in frontal.values())}-"
+            f"{max(len(c['failed_elements']) for c in frontal.values())} per run, largest ratio {worst:.2f}; "
+            f"{', '.join(past) or 'none'}): at this load the model over-predicts ligament failure (quasi-static failure "
+            "deflections of cadaveric specimens, Mattucci 2015, the alar ligaments on the ALL's deflection axis; no rate "
+            "effect on failure), so its ligament failure read-outs are not injury predictions.")
     res = ImpactResult(protocol="impacts", spec_hash=spec.spec_hash, spec_dir=spec.spec_dir, versions=versions(),
                        notes=notes, solver=solver, scores=scores,
                        extra={"cases": info, "ratings": ratings, "histories_file": HISTORIES,
