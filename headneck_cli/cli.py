@@ -253,8 +253,9 @@ def muscles_moment_arms(group: Optional[str] = typer.Option(None, "--group", hel
 @app.command("explain")
 @guarded
 def explain_cmd(results: Path = typer.Argument(..., help="results folder or protocol JSON file"),
-                case: str = typer.Argument(..., help="case id, e.g. 'Panjabi C0-C7 +AR'"),
-                step: Optional[int] = typer.Option(None, "--step", help="step index from 0 (default: the last)")):
+                case: str = typer.Argument(..., help="case id, e.g. 'Panjabi C0-C7 +AR'; 'simulate' for simulate.json"),
+                step: Optional[int] = typer.Option(None, "--step", help="step (simulate: output sample) index from 0 "
+                                                                         "(default: the last)")):
     """Load-sharing table of one load step: every element's share of its level's resisting load, largest first."""
     from headneck_cli.explain import load_sharing, render
 

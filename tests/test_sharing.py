@@ -216,6 +216,29 @@ def test_simulate_frames_carry_per_element_results(tmp_path):
     assert len(total) == 8 and all(v == pytest.approx(1.0, abs=1e-5) for v in total.values()), total
 
 
+def test_explain_reads_a_simulate_sample(tmp_path):
+    """`headneck explain DIR simulate --step N`: one output sample of headneck simulate, every element crossing a
+    cut listed there (muscles at every cut they cross), each cut's shares summing to 1; a bad sample exits 2."""
+    from typer.testing import CliRunner
+
+    from headneck_cli.cli import app
+    from headneck_cli.explain import load_sharing
+    from headneck_cli.simulate import simulate
+
+    simulate(None, tmp_path / "simulate.json", 0.003, ["all=0.5"])
+    header, rows = load_sharing(tmp_path, "simulate", 2)
+    assert header["load"] == pytest.approx(0.002) and header["load_kind"] == "time"
+    total: dict[str, float] = {}
+    for r in rows:
+        total[r["cut"]] = total.get(r["cut"], 0.0) + (r["moment_share"] or 0.0)
+    assert len(total) == 8 and all(v == pytest.approx(1.0, abs=1e-5) for v in total.values())
+    assert sum(1 for r in rows if r["name"] == "trapezius_T1_C0_L") == 8  # T1 to C0: every cut
+    res = CliRunner().invoke(app, ["explain", str(tmp_path), "simulate", "--step", "2"])
+    assert res.exit_code == 0 and "sample 2 of 0..3: t = 0.002 s" in res.output and "-- cut C0|C1" in res.output
+    res = CliRunner().invoke(app, ["explain", str(tmp_path / "simulate.json"), "simulate", "--step", "4"])
+    assert res.exit_code == 2 and "--step" in res.output and len(res.output.strip().splitlines()) == 1
+
+
 def test_dynamic_loop_carries_the_ligament_history(spec):
     """Simulation commits the largest deflection of every ligament after each step (failure state in dynamics)."""
     from headneck_cli.build import build
