@@ -24,7 +24,7 @@ intended_use:
   - "Intended use: quasi-static flexibility of the ligamentous cervical spine (C0-T1) under pure moments up to about 3.5 N m, and maximal isometric neck strength, for research and teaching."
   - "Validated (gated) against: Nightingale 2007 O-C2 corridors, Panjabi 2001 per-level curves, quoted lower-cervical coupling, Vasavada/Queisser men's strength, NBDL 15 g frontal volunteer head kinematics (ISO/TS 18571)."
   - "Not validated: large loads (20 N m, 500 N), lateral and rear impacts (soft, 2 PMHS / corridors only), injury prediction, women's strength, muscle-group load sharing."
-  - "Known limits: C0-C1 and C1-C2 extension too stiff, C1-C2 lateral bending too flexible, lower cervical lateral bending about half the specimens', lateral bending and axial rotation strength about twice the volunteers' (see the deviations list)."
+  - "Known limits: C0-C1 and C1-C2 extension too stiff, C1-C2 lateral bending too flexible, lower cervical lateral bending about half the specimens', lateral bending and axial rotation strength about twice the volunteers', ligament failure over-predicted (ligaments past their failure deflection in every NBDL 15 g volunteer run; impacts notes) (see the deviations list)."
   - "Several reference values are secondary (quoted by the seed or a review) or digitised means without SD: the gate uses wide bands for them and says so."
 
 rules:
