@@ -79,6 +79,8 @@ def test_every_cut_of_a_chain_carries_the_load(oc2):
         assert sum(r["moment_share"] for r in every if r["cut"] == cut) == pytest.approx(1.0, abs=1e-6)
     own_c0 = sum(r["moment_share"] for r in rows if r["cut"] == "C0")
     assert abs(own_c0 - 1.0) > 1e-3  # the C0-C2 ligaments carry a part of C0|C1 that the own shares miss
+    again = Case.model_validate_json(json.dumps(case.model_dump(mode="json")))  # the JSON form keeps them
+    assert again.cut_rows(0) == every
 
 
 def test_failure_ratio_and_json_form(spec):
