@@ -20,8 +20,7 @@ Definitions (SI; written per step by `results.StepElements`):
   loaded axis with the sign that makes a resisting element positive: r_i = -(M_i . a) for moment loads,
   r_i = -(F_i . a) for force loads (a = unit vector of the applied load). share_i = r_i / sum_j r_j over every
   element crossing the same cut, so the shares of a cut (own and other-cut shares together) sum to 1; an element
-  acting with the load has a negative
-  share. Null when the cut's total is (numerically) zero. Without gravity and under a pure moment the cut total
+  acting with the load has a negative share. Null when the cut's total is (numerically) zero. Without gravity and under a pure moment the cut total
   equals the applied moment (equilibrium; tests/test_sharing.py checks it).
 * failure_ratio: ligaments with `failure_deflection`: stretch / failure deflection; with only `failure_force`:
   tension / failure force; null otherwise (discs, contacts and muscles have no failure value in the spec).
