@@ -45,6 +45,8 @@ def _find_case(results: Path, case_id: str) -> tuple[Path, dict]:
 
 def _simulate_rows(path: Path, data: dict, step: int | None) -> tuple[dict, list[dict]]:
     """(header, rows) of one output sample of `headneck simulate` (simulate.json: columnar frames per sample)."""
+    from headneck_cli.results import with_other_cuts
+
     el, samples = data.get("elements"), data.get("samples") or []
     if not el or "frames" not in el or not samples:
         raise HeadneckError("simulate results without per-element frames (re-run headneck simulate)", file=str(path))
@@ -56,10 +58,9 @@ def _simulate_rows(path: Path, data: dict, step: int | None) -> tuple[dict, list
     fields = ("force_N", "stretch_m", "moment_share", "failure_ratio", "failed")
     rows = [{"name": nm, "kind": k, "level": lv, "cut": cu, **{f: fr[f][i][j] for f in fields}}
             for j, (nm, k, lv, cu) in enumerate(zip(el["names"], el["kinds"], el["levels"], el["cuts"]))]
-    by = {r["name"]: r for r in rows}
     other = fr.get("other_cut_shares")
     if other is not None:
-        rows += [{**by[nm], "cut": cut, "moment_share": v} for (nm, cut), v in zip(el["other_cuts"], other[i])]
+        rows = with_other_cuts(rows, ((nm, cut, v) for (nm, cut), v in zip(el["other_cuts"], other[i])))
     first_failed = {}
     for k in range(i + 1):
         for nm, bad in zip(el["names"], fr["failed"][k]):

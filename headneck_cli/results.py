@@ -118,8 +118,14 @@ class Case(_Model):
         if not rows:
             return rows
         other = self.steps[i].elements.other_cut_shares
-        by = {r["name"]: r for r in rows}
-        return rows + [{**by[n], "cut": cut, "moment_share": v} for n, cuts in other.items() for cut, v in cuts.items()]
+        return with_other_cuts(rows, ((n, cut, v) for n, cuts in other.items() for cut, v in cuts.items()))
+
+
+def with_other_cuts(rows: list[dict], shares) -> list[dict]:
+    """`rows` (one per element, at its own cut) plus one row per (element name, other cut, share) of `shares`: the
+    element's row with that cut and share (the per-cut form of `headneck explain`)."""
+    by = {r["name"]: r for r in rows}
+    return rows + [{**by[n], "cut": cut, "moment_share": v} for n, cut, v in shares]
 
 
 class CaseSolver(_Model):
