@@ -61,14 +61,15 @@ class PassiveForces:
             raise RuntimeError("ligaments compiled without tendons (site paths) need the native kernel")
         self._native_arg = native
         self._history = None  # see ligament_history
+        self._carry = False  # see carry_history
         self._native = self._native_setup(m, required=bool(native)) if native is not False else None
         self.backend = "native" if self._native is not None else "numpy"
 
     def __getstate__(self) -> dict:
         """Copies and pickles carry no raw pointers: the native state is rebuilt for the new object."""
         keep = ("c", "nv", "dof_adr", "root", "ten_flat", "ten_nz", "ntendon", "lig_paths", "_native_arg", "backend",
-                "_history")
-        return {k: self.__dict__[k] for k in keep}
+                "_carry")
+        return {**{k: self.__dict__[k] for k in keep}, "_history": self.ligament_history}
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
@@ -76,6 +77,8 @@ class PassiveForces:
         self._native = self._native_setup(self.c.model, required=bool(self._native_arg)) if want else None
         self.backend = "native" if self._native is not None else "numpy"
         self.ligament_history = state["_history"]
+        if self._carry and self._native is not None and self._nlig:
+            self._model_struct.lig_commit = 1
 
     # ------------------------------------------------------------------------------------------- native path
     def _native_setup(self, m, required: bool):
@@ -254,9 +257,21 @@ class PassiveForces:
         return c.lig_law.force(length, vel if with_rates else np.zeros_like(length), self.ligament_history)
 
     def commit_history(self, data) -> None:
-        """Carry the ligaments' largest deflection forward (after an accepted static step or a dynamic step)."""
+        """Carry the ligaments' largest deflection forward (after an accepted static step; dynamic runs use
+        `carry_history`)."""
         if self.c.lig_law is not None:
             self.ligament_history = self.c.lig_law.history(self.ligament_state(data)[0], self.ligament_history)
+
+    def carry_history(self) -> None:
+        """Dynamic runs: every later force evaluation (`apply`, `__call__`) uses the ligaments' failure history so
+        far and then raises it to their current deflection, so the ligament law's failure (elements/ligament.py)
+        acts along the run. The native kernel does both in one pass (native/passive.c, lig_commit); the numpy path
+        calls `commit_history` after the forces. Starts from no history."""
+        self._carry = True
+        if self.c.lig_law is not None:
+            self.ligament_history = np.full(len(self.c.ligaments), -np.inf)
+            if self._native is not None and self._nlig:
+                self._model_struct.lig_commit = 1
 
     def tendon_forces(self, data, tension: np.ndarray) -> np.ndarray:
         """Generalised force of tensions (N, >= 0 pulls the ends together) on all tendons, ordered by tendon id."""
@@ -273,7 +288,10 @@ class PassiveForces:
     def __call__(self, data, dynamic: bool = False, with_rates: bool = False,
                  muscle_force: np.ndarray | None = None) -> np.ndarray:
         if self._native is None:
-            return self.reference(data, dynamic, with_rates, muscle_force)
+            q = self.reference(data, dynamic, with_rates, muscle_force)
+            if self._carry:
+                self.commit_history(data)
+            return q
         model, out, _, _ = self._ptr
         dp = self._data_ptr(data)  # checks that data belongs to this model
         tens = self._tensions(data, with_rates, muscle_force)
@@ -290,7 +308,10 @@ class PassiveForces:
     @property
     def ligament_history(self) -> np.ndarray | None:
         """Largest ligament deflections so far (m): the failure state of the ligament law; None = no history
-        (the loading envelope). Set by the static solver along a load path, committed by `commit_history`."""
+        (the loading envelope). Set by the static solver along a load path, committed by `commit_history`, or
+        by every force evaluation after `carry_history` (then read from the kernel's array)."""
+        if self._carry and self._native is not None and self._nlig and self._history is not None:
+            return self._hist[:self._nlig].copy()
         return self._history
 
     @ligament_history.setter
@@ -309,6 +330,8 @@ class PassiveForces:
         loop's form of `__call__`). Returns False if any entry is non-finite."""
         if self._native is None:
             q = self.reference(data, dynamic, with_rates, muscle_force)
+            if self._carry:
+                self.commit_history(data)
             if external is not None:
                 q += external
             data.qfrc_applied[:] = q

@@ -368,7 +368,7 @@ class _Recorder:
         nb, nl, nv = m.nbody, len(c.ligaments), m.nv
         self.raw = {k: np.zeros((n,) + s) for k, s in {
             "time": (), "xpos": (nb, 3), "xmat": (nb, 3, 3), "xipos": (nb, 3), "ximat": (nb, 3, 3), "cvel": (nb, 3),
-            "lig_len": (nl,), "lig_vel": (nl,), "muscle_tension": (len(c.muscle_tendon),), "qacc": (nv,)}.items()}
+            "lig_len": (nl,), "lig_vel": (nl,), "lig_hist": (nl,), "muscle_tension": (len(c.muscle_tendon),), "qacc": (nv,)}.items()}
 
     def kinematics(self, i: int, t: float, d, sim, muscle_tension) -> None:
         r, c = self.raw, self.c
@@ -380,6 +380,8 @@ class _Recorder:
         r["cvel"][i] = d.cvel[:, :3]
         if c.lig_law is not None:
             r["lig_len"][i], r["lig_vel"][i] = sim.forces.ligament_state(d)
+            h = sim.ligament_history  # the failure state the step's forces used, raised to this sample's deflection
+            r["lig_hist"][i] = -np.inf if h is None else h
         if muscle_tension is not None:
             r["muscle_tension"][i] = muscle_tension
 
@@ -446,10 +448,12 @@ class _Recorder:
         # elements
         nl = len(c.ligaments)
         if c.lig_law is not None:
-            o["lig_force"] = c.lig_law.force(r["lig_len"], r["lig_vel"])
+            o["lig_force"] = np.array([c.lig_law.force(ln, v, h) for ln, v, h in
+                                       zip(r["lig_len"], r["lig_vel"], r["lig_hist"])]).reshape(S, nl)
             o["lig_stretch"] = r["lig_len"] - c.lig_law.rest_length
+            o["lig_history"] = r["lig_hist"].copy()  # the law's failure state: largest deflection so far
         else:
-            o["lig_force"] = o["lig_stretch"] = np.zeros((S, nl))
+            o["lig_force"] = o["lig_stretch"] = o["lig_history"] = np.zeros((S, nl))
         if c.discs:
             lo_, up_ = c.disc_lower, c.disc_upper
             rl = np.einsum("snij,njk->snik", xm[:, lo_], c.disc_rot_l)

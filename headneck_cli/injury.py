@@ -65,7 +65,8 @@ def element_failure(t: np.ndarray, ligaments, law, force: np.ndarray, stretch: n
     ratio >= 1, with d_fail the ligament law's failure deflection (elements/ligament.py `LigamentLaw`: the spec's
     failure deflection, or where it gives only a failure force, the deflection at which the curve reaches it), the
     criterion of the law itself and of the static per-element results (solve/sharing.py). Null without a failure
-    value. The impact run is elastic (no failure history: the run continues past the read-out's failure)."""
+    value. The run carries the law's failure history (PassiveForces.carry_history): past d_fail a ligament's force
+    falls along the law's drop, as in the static protocols."""
     r_all = failure_ratio_series(law, stretch)
     rows = []
     for j, lg in enumerate(ligaments):

@@ -100,6 +100,29 @@ def test_impact_failure_read_out_is_the_ligament_laws_criterion(spec):
     assert np.allclose(failure_ratio_series(law, stretch)[:, i], stretch[:, i] / d_fail)
 
 
+def test_impact_runs_carry_the_ligament_failure(spec):
+    """NBDL run 1635 to 130 ms: ligaments pass their failure deflection (about 95 ms). The run carries the law's
+    failure history (lig_history: the largest deflection over every physics step so far), so a failed ligament's
+    tension afterwards is the law's post-failure tension, below the elastic one at the same stretch."""
+    from headneck_cli.impact_data import load_impacts
+    from headneck_cli.protocols.impacts import case
+
+    cid, kind, ds, motion, act = case(load_impacts(), "frontal_1635")
+    r = ImpactRun(spec, motion, cid, {g.name: act for g in spec.muscle_groups})
+    out = r.run(0.13)
+    law = r.c.lig_law
+    hist, stretch = out["lig_history"], out["lig_stretch"]
+    assert np.all(np.diff(hist, axis=0) >= 0) and np.all(hist >= stretch)  # a running maximum of the deflection
+    past = np.flatnonzero(hist[-1] > law.failure_deflection)
+    assert len(past) >= 2
+    later = [(i, j) for j in past for i in range(len(stretch))
+             if hist[i, j] > law.failure_deflection[j] and stretch[i, j] > 0]
+    assert later
+    carried = np.array([law.tension(stretch[a], hist[a])[0][b] for a, b in later])
+    elastic = np.array([law.tension(stretch[a])[0][b] for a, b in later])
+    assert np.all(carried <= elastic + 1e-9) and np.any(carried < elastic - 1.0)
+
+
 def test_simulate_impact_cli_user_pulse(tmp_path):
     p = tmp_path / "pulse.csv"
     p.write_text("# rear-like pulse\ntime_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0\n0.005,30,0,0\n0.02,30,0,0\n")

@@ -113,6 +113,34 @@ def test_native_matches_numpy_beyond_the_tables(full):
     assert flex_beyond > 0 and ext_beyond > 0 and lig_beyond > 0 and slack > 0
 
 
+def test_carried_history_native_equals_numpy_and_acts(full):
+    """carry_history (dynamic runs): each evaluation uses the failure history so far, then raises it to the current
+    deflection, in the kernel and in the numpy path alike; a ligament past its failure deflection then pulls less on
+    the way back than the elastic law would."""
+    rng = np.random.default_rng(5)
+    states = [random_state(full, rng, lin=0.006, ang=0.3, vel=0.5) for _ in range(4)]
+    fn, fp = PassiveForces(full, native=True), PassiveForces(full, native=False)
+    for f in (fn, fp):
+        f.carry_history()
+        assert np.all(np.isneginf(f.ligament_history))
+    law = full.lig_law
+    peak = np.full(len(full.ligaments), -np.inf)
+    for d in states:
+        qn, qp = fn(d, True, True), fp(d, True, True)
+        assert rel_err(qn, qp) <= RTOL  # the same forces with the same (carried) history
+        peak = np.maximum(peak, d.ten_length[full.lig_tendon] - law.rest_length)
+        assert np.array_equal(fn.ligament_history, peak) and np.allclose(fp.ligament_history, peak, rtol=0, atol=1e-15)
+    past = peak > law.failure_deflection
+    assert past.any()
+    d = states[-1]
+    carried = law.force(d.ten_length[full.lig_tendon], np.zeros(len(peak)), fn.ligament_history)
+    elastic = law.force(d.ten_length[full.lig_tendon], np.zeros(len(peak)))
+    assert np.all(carried <= elastic + 1e-9) and np.any(carried[past] < elastic[past] - 1e-6)
+    plain = PassiveForces(full, native=True)
+    plain(states[0], True, True)
+    assert plain.ligament_history is None  # without carry_history nothing is committed (static solves)
+
+
 def test_tendon_forces_native_matches_numpy(full):
     f = PassiveForces(full, native=True)
     rng = np.random.default_rng(5)

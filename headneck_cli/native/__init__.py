@@ -48,7 +48,7 @@ class Muscles(ctypes.Structure):
 class Model(ctypes.Structure):
     """Mirror of `hn_model` in passive.c (constant per compiled model; pointers into arrays kept alive by the owner)."""
 
-    _fields_ = [(n, ctypes.c_int) for n in ("nv", "nbody", "ndisc", "ntendon", "nlig", "ntens")] + [
+    _fields_ = [(n, ctypes.c_int) for n in ("nv", "nbody", "ndisc", "ntendon", "nlig", "ntens", "lig_commit")] + [
         (n, _P) for n in ("body_rootid", "dof_adr", "ten_rownnz", "ten_rowadr", "ten_colind", "disc_upper",
                           "disc_lower", "disc_pos_u", "disc_rot_u", "disc_pos_l", "disc_rot_l", "discs",
                           "lig_tendon", "ligs", "lig_rest", "lig_damp", "lig_history", "tens_tendon", "tension",

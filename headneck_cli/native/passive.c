@@ -30,6 +30,7 @@
 
 typedef struct {
     int nv, nbody, ndisc, ntendon, nlig, ntens;
+    int lig_commit;                                  /* 1: each evaluation raises lig_history to the deflections */
     const int *body_rootid, *dof_adr;                /* nbody; dof_adr = first dof of the free joint or -1 */
     const int *ten_rownnz, *ten_rowadr, *ten_colind; /* ntendon, ntendon, nnz */
     const int *disc_upper, *disc_lower;              /* ndisc body ids */
@@ -39,7 +40,7 @@ typedef struct {
     const int *lig_tendon;                           /* nlig tendon ids */
     const hn_ligaments *ligs;                        /* the ligament law's parameters (ligament.c) */
     const double *lig_rest, *lig_damp;               /* nlig: rest length m, damping N s/m */
-    const double *lig_history;                       /* nlig largest deflections so far (m), or NULL */
+    double *lig_history;                             /* nlig largest deflections so far (m), or NULL */
     const int *tens_tendon;                          /* ntens: tendons whose tensions the caller gives (muscles) */
     double *tension;                                 /* work, ntendon */
     const struct hn_paths *lig_paths;                /* NULL: ligaments are the tendons lig_tendon; else their site
@@ -180,6 +181,15 @@ static void tendon_qfrc(const hn_model *m, const double *ten_J, const double *te
     }
 }
 
+/* Tension of ligament i at deflection dl and rate; with lig_commit, its failure history is then raised to dl (the
+   dynamic runs' failure state: this evaluation uses the history so far, later ones include this deflection). */
+static double ligament_tension_committed(const hn_model *m, int i, double dl, double rate) {
+    double h = m->lig_history ? m->lig_history[i] : -INFINITY;
+    double t = ligament_force(m->ligs, i, dl, h, rate, m->lig_damp[i]);
+    if (m->lig_commit && m->lig_history && dl > h) m->lig_history[i] = dl;
+    return t;
+}
+
 /* Generalised forces (nv) of discs, ligaments and (if tension != NULL) the given muscle tensions (ntens), plus
    `external` (nv) if not NULL; qfrc is overwritten. Returns the number of non-finite entries of qfrc. */
 int hn_passive(const hn_model *m, const hn_data *d, int dynamic, int with_rates, const double *tension,
@@ -189,11 +199,8 @@ int hn_passive(const hn_model *m, const hn_data *d, int dynamic, int with_rates,
     if (m->lig_paths && m->nlig) { /* ligaments as site paths: the same law on the same lengths and rates */
         double *len = m->lig_work, *rate = len + m->nlig, *ten = rate + m->nlig, *q = ten + m->nlig;
         hn_path_state(m->lig_paths, m, d, len, rate);
-        for (int i = 0; i < m->nlig; i++) {
-            double h = m->lig_history ? m->lig_history[i] : -INFINITY;
-            ten[i] = ligament_force(m->ligs, i, len[i] - m->lig_rest[i], h, with_rates ? rate[i] : 0.0,
-                                    m->lig_damp[i]);
-        }
+        for (int i = 0; i < m->nlig; i++)
+            ten[i] = ligament_tension_committed(m, i, len[i] - m->lig_rest[i], with_rates ? rate[i] : 0.0);
         hn_path_qfrc(m->lig_paths, m, d, ten, q);
         for (int i = 0; i < m->nv; i++) qfrc[i] += q[i];
     }
@@ -202,9 +209,8 @@ int hn_passive(const hn_model *m, const hn_data *d, int dynamic, int with_rates,
         memset(ten, 0, sizeof(double) * (size_t)m->ntendon);
         for (int i = 0; i < (m->lig_paths ? 0 : m->nlig); i++) {
             int tid = m->lig_tendon[i];
-            double h = m->lig_history ? m->lig_history[i] : -INFINITY;
-            ten[tid] = ligament_force(m->ligs, i, d->ten_length[tid] - m->lig_rest[i], h,
-                                      with_rates ? d->ten_velocity[tid] : 0.0, m->lig_damp[i]);
+            ten[tid] = ligament_tension_committed(m, i, d->ten_length[tid] - m->lig_rest[i],
+                                                  with_rates ? d->ten_velocity[tid] : 0.0);
         }
         if (tension)
             for (int i = 0; i < m->ntens; i++) ten[m->tens_tendon[i]] = tension[i];

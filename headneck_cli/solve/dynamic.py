@@ -20,6 +20,7 @@ class Simulation:
         self.c = c
         self.data = mujoco.MjData(c.model)
         self.forces = PassiveForces(c)
+        self.forces.carry_history()  # the ligament law's failure acts along the run (elements.ligament)
         self.dynamic = dynamic_stiffness
         self.external = np.zeros(c.model.nv)
         self.muscles = None
@@ -35,7 +36,6 @@ class Simulation:
             self.muscle_force = muscle_force
             if not self.forces.apply(d, self.dynamic, True, muscle_force, external=self.external):
                 raise HeadneckError(f"non-finite soft-tissue force at t = {d.time:.4f} s", field="state")
-            self.forces.commit_history(d)  # ligament failure state (elements.ligament)
             mj.mj_step2(m, d)
 
     @property
