@@ -179,10 +179,20 @@ class Verdict:
         return sum(p.severity for p in self.points) / self.n if self.n else math.inf
 
     @property
+    def _sized(self) -> bool:
+        """A measured known miss with a recorded size and a growth limit."""
+        return (self.known_failing and self.measured and not self.passed
+                and None not in (self.recorded_severity, self.max_growth))
+
+    @property
     def grew(self) -> bool:
         """A known miss that grew past the recorded size by more than the allowed growth."""
-        return (self.known_failing and not self.passed and None not in (self.recorded_severity, self.max_growth)
-                and not self.mean_severity <= self.recorded_severity + self.max_growth + EPS)
+        return self._sized and not self.mean_severity <= self.recorded_severity + self.max_growth + EPS
+
+    @property
+    def shrank(self) -> bool:
+        """A known miss now smaller than recorded by more than the allowed growth (tighten the record)."""
+        return self._sized and self.mean_severity < self.recorded_severity - self.max_growth - EPS
 
     @property
     def gate_ok(self) -> bool:
@@ -535,9 +545,7 @@ def evaluate(rs: ResultSet, gate: GateFile, gate_path: Path) -> CheckOutcome:
                    if (i.status == "FAIL") != inv_known[i.name] and i.status != "not assessed"]
     add_known = {v.id: v.miss() for v in verdicts if v.measured and not v.passed and not v.known_failing}
     # a known miss that grew (fails the gate), or shrank by more than the allowed growth (tighten the record)
-    resize = {v.id: (v.recorded_severity, v.mean_severity) for v in verdicts
-              if v.known_failing and v.measured and not v.passed and v.recorded_severity is not None
-              and v.max_growth is not None and abs(v.mean_severity - v.recorded_severity) > v.max_growth}
+    resize = {v.id: (v.recorded_severity, v.mean_severity) for v in verdicts if v.grew or v.shrank}
     add_known.update({f"invariant {i.name}": _invariant_miss(i) for i in invariants
                       if i.status == "FAIL" and not inv_known[i.name]})
     remove_known = [v.id for v in verdicts if v.passed and v.known_failing]

@@ -144,6 +144,18 @@ def test_known_miss_may_not_grow(results, tmp_path, below, exit_code, line):
     assert (line is None and not sized) or (line is not None and sized and sized[0][0] == line)
 
 
+def test_known_miss_of_a_protocol_not_run_is_not_a_growth(results, tmp_path):
+    """Partial results (the known-failing dataset's protocol was not run): not assessed, not 'grown'."""
+    (results / "strength.json").unlink()
+    run = json.loads((results / "run.json").read_text())
+    del run["protocols"]["strength"]
+    (results / "run.json").write_text(json.dumps(run))
+    gate = _known_gate(tmp_path, {"miss": "old", "mean_severity": 1.0})
+    out = run_check(results, gate, echo=lambda _: None)
+    v = next(v for v in out.verdicts if v.id == "fixture_strength_axial")
+    assert not v.measured and not v.grew and not v.shrank and "fixture_strength_axial" not in out.unexpected
+
+
 def test_known_miss_without_a_recorded_size_may_grow(results, tmp_path):
     """A plain-text entry (no size) and a gate without known_miss keep the old rule: any miss passes."""
     assert run_check(results, _known_gate(tmp_path, "old miss"), echo=lambda _: None).exit_code == 0
