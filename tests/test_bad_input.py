@@ -99,6 +99,12 @@ SPEC_CASES = {  # id: (file, old text, new text, expected pieces of the error li
                           ["muscles.yaml", "optimal_fascicle_length", "needs a length"]),
     "slow_fraction_over_1": ("muscles.yaml", "slow_fraction: {value: 47.606, unit: '%'", "slow_fraction: {value: 147.6, unit: '%'", ["muscles.yaml", "slow_fraction", "at most"]),
     "site_unit_less": ("ligaments.yaml", "unit: mm", "unit: kg", ["ligaments.yaml", "needs a length"]),
+    # optional fields carry the same unit and sign checks (an optional Dim once went unchecked: a zero reference
+    # moment reached the disc law as a division by zero)
+    "zero_toe_reference_moment": ("discs.yaml", "toe_reference_moment: {value: 1.8, unit: N m", "toe_reference_moment: {value: 0.0, unit: N m",
+                                  ["discs.yaml", "toe_reference_moment", "positive"]),
+    "toe_reference_moment_as_length": ("discs.yaml", "toe_reference_moment: {value: 1.8, unit: N m", "toe_reference_moment: {value: 1.8, unit: mm",
+                                       ["discs.yaml", "toe_reference_moment", "needs a moment"]),
     "duplicate_yaml_key": ("bodies.yaml", "  mass: {value: 0.22, unit: kg, src: seed_t1}\n",
                            "  mass: {value: 0.22, unit: kg, src: seed_t1}\n  mass: {value: 0.5, unit: kg, src: seed_t1}\n",
                            ["bodies.yaml", "duplicate key 'mass'"]),

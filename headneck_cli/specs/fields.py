@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import typing
 from dataclasses import dataclass
 from typing import Any
 
@@ -62,12 +63,24 @@ class SpecModel(Strict):
     def _check_dims(self) -> "SpecModel":
         for name, info in type(self).model_fields.items():
             value = getattr(self, name)
-            for meta in info.metadata:
+            if value is None:
+                continue
+            for meta in _field_metadata(info):
                 if isinstance(meta, Dim) and isinstance(value, Quantity):
                     _check_quantity(name, value, meta)
                 elif isinstance(meta, CurveDim) and isinstance(value, Table):
                     _check_table(name, value, meta)
         return self
+
+
+def _field_metadata(info) -> list:
+    """A field's Dim/CurveDim markers, also those of an optional field (`Annotated[Quantity, Dim(...)] | None`, whose
+    markers pydantic keeps inside the union rather than in `info.metadata`)."""
+    found = list(info.metadata)
+    for arg in typing.get_args(info.annotation):
+        if typing.get_origin(arg) is typing.Annotated:
+            found += list(arg.__metadata__)
+    return found
 
 
 def _check_quantity(name: str, q: Quantity, dim: Dim) -> None:
