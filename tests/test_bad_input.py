@@ -323,3 +323,14 @@ def test_outputs_get_ordinary_permissions(tmp_path):
     finally:
         os.umask(umask)
     assert (tmp_path / "m.xml").stat().st_mode & 0o777 == 0o644
+
+
+def test_spec_without_a_zero_load_equilibrium_exits_2_and_writes_nothing(spec_copy, tmp_path):
+    """A spec that passes its checks but gives the solver no equilibrium at zero load (found by the rescaled-spec
+    fuzz test: an atlanto-axial cap 30x its radius overlaps its counterpart at the initial posture) gets one line
+    naming the spec and the set-up, not an IndexError."""
+    edit(spec_copy / "contacts.yaml", "radius: {value: 28.4389, unit: mm", "radius: {value: 853.167, unit: mm")
+    out = tmp_path / "results"
+    one_line_exit_2(run("validate", "segments", "--spec", str(spec_copy), "--out", str(out)),
+                    str(spec_copy), "C0-C1-C2", "no equilibrium at zero load")
+    assert not out.exists()
