@@ -19,6 +19,11 @@ from pathlib import Path
 DEG = 180.0 / math.pi
 
 
+def panjabi_within(model_deg: float, ref_deg: float) -> bool:
+    """Issue 8's Panjabi rule: within max(30 % of the mean, 1.5 deg) of the mean."""
+    return abs(model_deg - ref_deg) <= max(0.3 * abs(ref_deg), 1.5)
+
+
 def panjabi(spine: dict, verbose: bool) -> tuple[int, int, list[str]]:
     ok, n, misses = 0, 0, []
     for c in spine["comparisons"]:
@@ -31,7 +36,7 @@ def panjabi(spine: dict, verbose: bool) -> tuple[int, int, list[str]]:
             cands = [("+end", max(pts, key=lambda p: p["x"])), ("-end", min(pts, key=lambda p: p["x"]))]
         for tag, p in cands:
             m, r = p["model"] * DEG, p["ref_mean"] * DEG
-            good = abs(m - r) <= max(0.3 * abs(r), 1.5)
+            good = panjabi_within(m, r)
             n += 1
             ok += good
             line = f"{c['level']} {c['mode']:18s} {tag:6s} model {m:7.2f} ref {r:7.2f} {'ok' if good else 'MISS'}"

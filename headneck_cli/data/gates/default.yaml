@@ -187,7 +187,7 @@ datasets:
     title: "C0-C1 flexion-extension (Panjabi 2001, C0-C7 spine to 1 N m)"
     covers: ["upper cervical: C0-C1 condyle contacts", "C0-C2 ligaments", "whole spine (spine protocol)"]
     why: *panjabi_why
-    likely_cause: "C0-C1 extension -10.1 vs -19.8 deg at -1 N m: the specimens' large extension neutral zone (-14 deg below 0.02 N m) has no counterpart in the path-independent tissue laws; the C0-C2 ligaments (lower-cervical homolog curves) restrain it (issue 8 notes; headneck explain on spine.json)"
+    likely_cause: "C0-C1 extension -9.0 vs -19.1 deg at -0.33 N m (-14.8 vs -19.8 at -1 N m): the specimens' large extension neutral zone (-14 deg below 0.02 N m) has no counterpart in the path-independent tissue laws; the C0-C2 ligaments (lower-cervical homolog curves) restrain it (issue 8 notes; headneck explain on spine.json)"
   panjabi2001_C0-C1_lateral_bending:
     dataset: panjabi2001_main_motion
     protocol: spine
@@ -211,6 +211,7 @@ datasets:
     title: "C0-C1 axial rotation (Panjabi 2001, C0-C7 spine to 1 N m)"
     covers: ["upper cervical: C0-C1 condyle contacts", "C0-C2 ligaments", "whole spine (spine protocol)"]
     why: *panjabi_why
+    likely_cause: "joint geometry, not ligament stiffness: both condyles are caps of one sphere about the C0 origin (seed 3.2, Kapandji), so axial rotation costs no contact work and only the C0-C1 capsules (lax over the in vivo postures) and the alar ligaments resist it, their fibres nearly across the motion. No upper-ligament stiffness reaches the data: over 255 samples of 9 upper-cervical ligament groups scaled 0.2-5x in force, benchmarks/upper_pareto.py, C0-C1 rotation at 1 N m stays at 7.9-13.2 deg (ref 5.6 / -4.2), 7.9 with all nine 5x stiffer. In the specimen bone restrains it (Gray 1918: a condyloid joint, the sockets approach one another in front); no open measurement of the sockets' second curvature was found"
   panjabi2001_C1-C2_flexion_extension:
     dataset: panjabi2001_main_motion
     protocol: spine
@@ -222,6 +223,7 @@ datasets:
     title: "C1-C2 flexion-extension (Panjabi 2001, C0-C7 spine to 1 N m)"
     covers: ["upper cervical: C1-C2 contacts", "C1-C2 capsules and ligaments", "whole spine (spine protocol)"]
     why: *panjabi_why
+    likely_cause: "C1-C2 extension -3.2 vs -12.1 deg at -1 N m: the lateral atlanto-axial contacts carry about the whole extension moment, pressed together by the C0-C2 ligaments (headneck explain RESULTS 'Panjabi C0-C7 -FLX'); over 255 samples of 9 upper-cervical ligament groups scaled 0.2-5x in force, benchmarks/upper_pareto.py, C1-C2 extension never passes -6.4 deg, and a 0.5-4x atlanto-axial cap radius moves it by under 1 deg (measured, not shipped): the restraint is in the joint's kinematics, not in a ligament's stiffness"
   panjabi2001_C1-C2_lateral_bending:
     dataset: panjabi2001_main_motion
     protocol: spine
@@ -233,6 +235,7 @@ datasets:
     title: "C1-C2 lateral bending (Panjabi 2001, C0-C7 spine to 1 N m)"
     covers: ["upper cervical: C1-C2 contacts", "C1-C2 capsules and ligaments", "whole spine (spine protocol)"]
     why: *panjabi_why
+    likely_cause: "C1-C2 lateral bending 6.1 vs 3.1 / -3.3 deg at 1 N m: one lateral atlanto-axial contact and the posterior atlanto-axial membrane carry it; over 255 samples of 9 upper-cervical ligament groups scaled 0.2-5x in force, benchmarks/upper_pareto.py, it never falls below 4.1 deg. A flatter atlanto-axial cap (radius 4x the seed's 1 mm rule) gives 4.7 deg but C1-C2 axial rotation 15.5 deg (ref 22.1 / -32.7) and Nightingale O-C2 10/14 (measured, not shipped)"
   panjabi2001_C1-C2_axial_rotation:
     dataset: panjabi2001_main_motion
     protocol: spine
