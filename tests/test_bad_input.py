@@ -105,6 +105,10 @@ SPEC_CASES = {  # id: (file, old text, new text, expected pieces of the error li
                                   ["discs.yaml", "toe_reference_moment", "positive"]),
     "toe_reference_moment_as_length": ("discs.yaml", "toe_reference_moment: {value: 1.8, unit: N m", "toe_reference_moment: {value: 1.8, unit: mm",
                                        ["discs.yaml", "toe_reference_moment", "needs a moment"]),
+    # a zero direction once reached the builder as a division by zero: NaN geometry, a Python RuntimeWarning and
+    # MuJoCo's "XML contains a 'NaN'" naming neither file nor field
+    "zero_plate_normal": ("contacts.yaml", "normal: {value: [-0.874587, 0.016602, 0.484585]", "normal: {value: [0.0, 0.0, 0.0]",
+                          ["contacts.yaml", "normal", "direction"]),
     "duplicate_yaml_key": ("bodies.yaml", "  mass: {value: 0.22, unit: kg, src: seed_t1}\n",
                            "  mass: {value: 0.22, unit: kg, src: seed_t1}\n  mass: {value: 0.5, unit: kg, src: seed_t1}\n",
                            ["bodies.yaml", "duplicate key 'mass'"]),

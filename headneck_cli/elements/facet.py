@@ -42,7 +42,7 @@ class Plate(SpecModel):
     body: str
     shape: Literal["box"]
     centre: Annotated[Quantity, Dim("length", 3)]
-    normal: Annotated[Quantity, Dim("dimensionless", 3)]
+    normal: Annotated[Quantity, Dim("dimensionless", 3, direction=True)]
     half_size: Annotated[Quantity, Dim("length", 3, positive=True)]
 
 

@@ -46,6 +46,7 @@ class Dim:
     nonnegative: bool = False
     positive: bool = False
     at_most: float | None = None  # SI upper bound (e.g. 1 for a fraction)
+    direction: bool = False  # a direction vector: not the zero vector (the builder normalises it)
 
 
 @dataclass(frozen=True)
@@ -97,6 +98,8 @@ def _check_quantity(name: str, q: Quantity, dim: Dim) -> None:
         raise ValueError(f"{name}: must be positive, got {q.value}")
     if dim.nonnegative and any(v < 0 for v in vals):
         raise ValueError(f"{name}: must not be negative, got {q.value}")
+    if dim.direction and not sum(v * v for v in vals) > 0.0:
+        raise ValueError(f"{name}: must be a direction (a nonzero vector), got {q.value}")
     if dim.at_most is not None and any(v * to_si(q.unit, dim.dimension) > dim.at_most for v in vals):
         raise ValueError(f"{name}: must be at most {dim.at_most:g} (SI), got {q.value} {q.unit}")
     _check_bounds(name, vals, q.unit, dim.dimension)
