@@ -440,7 +440,7 @@ def ligaments(src: Path) -> dict:
 # Tectorial membrane path (issue 8 item 2, round 4): "C2" (shipped) = Barrett 2016's own 3-point path, via point on C2 just behind
 # the dens tip; "C1" = the anatomical path (via point riding on C1 behind the transverse ligament): measured, NOT shipped (copy the
 # shipped spec folder to DIR, `python -m derive.passive --tectorial-via C1 --out DIR`, then `headneck validate all --spec DIR`).
-# Independent transection diagnostic (benchmarks/upper_transections.py, Oda 1992: tectorial cut raises C0-C2 flexion 28.4 %):
+# Independent transection diagnostic (`headneck validate transections`, Oda 1992: tectorial cut raises C0-C2 flexion 28.4 %):
 # shipped +0.7 %, C1 +0.2 % (a via point on C2's posterior-dens landmark, measured as a diagnostic only: +1.8 %), so the via body is
 # not what keeps the membrane out of flexion. Panjabi 32/63 (shipped 32/63), Nightingale O-C2 14/14 (shipped 13/14), snap flags 3
 # (shipped 2: new C0-C1-C2 -AS x4.0 at 200 N, as with Barrett's softer tectorial law), the gate's mirror_symmetry invariant passes.

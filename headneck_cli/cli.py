@@ -204,6 +204,13 @@ def validate_impacts(spec: Optional[Path] = SpecOpt, out: Optional[Path] = OutOp
     _run_protocols(["impacts"], spec, out, jobs)
 
 
+@validate_app.command("transections")
+@guarded
+def validate_transections(spec: Optional[Path] = SpecOpt, out: Optional[Path] = OutOpt, jobs: Optional[str] = JobsOpt):
+    """Upper-cervical ligaments cut one at a time (Oda 1992 tectorial membrane, Panjabi 1991 alar), O-C3 to 1.5 N m."""
+    _run_protocols(["transections"], spec, out, jobs)
+
+
 @validate_app.command("all")
 @guarded
 def validate_all(spec: Optional[Path] = SpecOpt, out: Optional[Path] = OutOpt, jobs: Optional[str] = JobsOpt):

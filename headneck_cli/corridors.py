@@ -44,6 +44,8 @@ QUANTITY_DIMENSION: dict[str, str] = {
     "ratio": "dimensionless",
     "share": "dimensionless",
     "relative_excess": "dimensionless",
+    "relative_change": "dimensionless",  # e.g. motion after / before a ligament transection, minus 1
+    "rotation_change": "angle",  # an increase of rotation (a magnitude), e.g. after a transection
 }
 SIGNED_QUANTITIES = {"rotation"}
 # x label -> unit dimension

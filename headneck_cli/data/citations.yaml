@@ -227,3 +227,15 @@ temple2016:
   url: "https://doi.org/10.1186/s12891-016-1279-1"
   licence: "open access (CC BY 4.0); numbers used as facts with attribution (abstract)"
   note: "Abstract: human femoral-head cartilage storage modulus 31.9-43.3 MPa and loss modulus 5.3-8.5 MPa over 1-88 Hz (dynamic mechanical analysis). The 1 Hz value is the facet cartilage modulus of dynamic runs."
+
+oda1992:
+  reference: "Oda T., Panjabi M.M., Crisco J.J., Bueff H.U., Grob D., Dvorak J. (1992) Role of tectorial membrane in the stability of the upper cervical spine. Clin Biomech 7(4):201-207."
+  url: "https://c.coek.info/pdf-role-of-tectorial-membrane-in-the-stability-of-the-upper-cervical-spine-.html"
+  licence: "copyrighted paper; numbers from its summary used as facts with attribution"
+  note: "Only the summary (abstract) was read, at the url."
+
+panjabi1991_alar:
+  reference: "Panjabi M., Dvorak J., Crisco J.J., Oda T., Wang P., Grob D. (1991) Effects of alar ligament transection on upper cervical spine rotation. J Orthop Res 9(4):584-593."
+  url: "https://metajournal.com/articles/1220147/effects-alar-ligament-transection-upper-cervical-spine-rotation"
+  licence: "copyrighted paper; numbers from its abstract used as facts with attribution"
+  note: "Only the abstract was read, at the url."

@@ -40,6 +40,8 @@ TITLES = {
     "spine": ("Whole ligamentous spine", "seed §7.2, Fig. 21: C0-T1, skull fixed, pure moment at T1"),
     "coupling": ("Coupled motion", "seed §7.3, Fig. 22: lateral bending and axial rotation coupling"),
     "strength": ("Isometric muscle strength", "seed §7.5, Fig. 23 and Table 6: maximal moments about T1"),
+    "transections": ("Upper-cervical ligament transections", "not in the seed: occiput-C3 intact and with the tectorial "
+                     "membrane or the alar ligaments cut (Oda 1992, Panjabi 1991), to 1.5 N m"),
 }
 
 

@@ -13,7 +13,7 @@ from pathlib import Path
 from headneck_cli.check import GateFile, Rule, _judge, evaluate, load_gate
 from headneck_cli.report.load import ResultSet, describe_point, display_unit, fmt
 
-RATIO_QUANTITIES = {"ratio", "share", "relative_excess"}
+RATIO_QUANTITIES = {"ratio", "share", "relative_excess", "relative_change"}
 STATUS_CLASS = {"ok": "pass", "FAIL": "fail", "FAIL (known)": "fail", "FAIL (known, grew)": "fail"}
 
 

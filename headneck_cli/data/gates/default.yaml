@@ -24,7 +24,7 @@ intended_use:
   - "Intended use: quasi-static flexibility of the ligamentous cervical spine (C0-T1) under pure moments up to about 3.5 N m, and maximal isometric neck strength, for research and teaching."
   - "Validated (gated) against: Nightingale 2007 O-C2 corridors, Panjabi 2001 per-level curves, quoted lower-cervical coupling, Vasavada/Queisser men's strength, NBDL 15 g frontal volunteer head kinematics (ISO/TS 18571)."
   - "Not validated: large loads (20 N m, 500 N), lateral and rear impacts (soft, 2 PMHS / corridors only), injury prediction, women's strength, muscle-group load sharing."
-  - "Known limits: C0-C1 and C1-C2 extension too stiff, C1-C2 lateral bending too flexible, lower cervical lateral bending about half the specimens', lateral bending and axial rotation strength about twice the volunteers', ligament failure over-predicted (ligaments past their failure deflection in every NBDL 15 g volunteer run; impacts notes) (see the deviations list)."
+  - "Known limits: the tectorial membrane restrains extension where specimens show it restraining flexion (transections, soft), C0-C1 and C1-C2 extension too stiff, C1-C2 lateral bending too flexible, lower cervical lateral bending about half the specimens', lateral bending and axial rotation strength about twice the volunteers', ligament failure over-predicted (ligaments past their failure deflection in every NBDL 15 g volunteer run; impacts notes) (see the deviations list)."
   - "Several reference values are secondary (quoted by the seed or a review) or digitised means without SD: the gate uses wide bands for them and says so."
 
 rules:
@@ -500,6 +500,10 @@ likely_causes:
     text: "beyond the digitised Nightingale data the disc flexion/extension tables continue on an exponential tail fitted to the calibration half-curves (an assumed form, discs.yaml); at 20 N m ligaments and facets still allow 24-28 deg of flexion+extension"
   - match: {quantity: [rom], level: [C0-C1, C1-C2]}
     text: "upper cervical ligaments: no open force-deflection curves for the alar, transverse, tectorial and atlanto-axial membranes; lower-cervical homolog curves (scaled in force to Dvorak 1988 for alar/transverse) stand in"
+  - match: {dataset: [upper_cervical_transections], mode: [tectorial_membrane_cut]}
+    text: "the tectorial membrane's clivus attachment (Barrett 2016, mapped) lies 4.4 mm in front of and 6.5 mm above the C0-C1 centre of rotation (the seed's C0 origin, Kapandji), so C0-C1 flexion shortens the membrane and extension stretches it: the model's membrane restrains extension, the specimens' flexion (Oda 1992); moving its via point from C2 onto C1 behind the transverse ligament did not change that (derive/passive.py, TECTORIAL_VIA)"
+  - match: {dataset: [upper_cervical_transections], mode: [alar_ligament_cut_axial_rotation]}
+    text: "each alar element runs straight from the dens to the condyle, nearly across the motion of axial rotation about the dens, so it lengthens only at second order (about 1 mm at the 31 deg of C0-C2 rotation of Panjabi's +1 N m case): it carries at most 12 % of the axial moment at a cut (headneck explain RESULTS 'Panjabi C0-C7 +AR'), and cutting it frees little"
   - match: {mode: ["isometric_strength:vasavada_women", "isometric_strength:jordan_women", "isometric_strength:hrs_women"]}
     text: "the model's muscles are one generic (male) set; women's strength is shown for the record, never gated"
   - match: {quantity: [share]}
