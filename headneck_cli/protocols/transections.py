@@ -101,7 +101,8 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
         "Transection studies test which motion a ligament restrains (reference_data/upper_cervical_transections.yaml, "
         "abstracts only); nothing in the model is fitted to them. Soft, reported only.",
     ]
-    missing = [VARIANTS[u][1] for u in units(spec) if cut(spec, VARIANTS[u][0]) is None]
+    have = {lg.name for lg in spec.ligaments}
+    missing = [label for names, label, _ in VARIANTS.values() if not set(names) <= have]
     if missing:
         notes.append("Not run (the spec lacks the ligament to cut): " + ", ".join(missing) + ".")
     ref = corridors.get(DATASET)
