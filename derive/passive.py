@@ -995,6 +995,10 @@ def contacts(src: Path) -> dict:
         pairs.append({"name": f"atlanto_axial_{side}", "kind": "atlanto_axial", "level": "C1-C2",
                       "convex": {"body": "C1", "shape": "sphere", "centre": q(mm(p + n * R), "mm", "upper_joint_geometry"), "radius": q(R * 1e3, "mm", "seed_facet_cap")},
                       "counter": {"body": "C2", "shape": "sphere", "centre": q(mm(p - n * R), "mm", "upper_joint_geometry"), "radius": q(R * 1e3, "mm", "seed_facet_cap")}})
+    # Measured, NOT shipped (2026-12-24, second session; throwaway spec edits): the cap radius of these two joints at 0.5x /
+    # 2x / 4x the seed's 1 mm rule (centres moved along the joint normal, contact point kept): C1-C2 axial rotation at 1 N m
+    # 24.3 / 18.5 / 15.5 deg (shipped 21.2; ref 22.1 / -32.7), lateral bending 7.1 / 5.3 / 4.7 (6.1; ref 3.1 / -3.3),
+    # extension -3.4 / -2.8 / -2.4 (-3.2; ref -12.1), Nightingale O-C2 14 / 11 / 10 of 14, Panjabi 46 / 43 / 43 of 63.
     # atlanto-occipital: both condyles on one sphere about the C0 origin (seed 3.2: the apparent centre of rotation
     # above the condyles, Kapandji), each seated in a concave socket of a floor and four walls tangent to that sphere
     cond = to_seed(src, "C0", barrett_landmark(src, "C0", "occipital condyle"))
@@ -1005,6 +1009,13 @@ def contacts(src: Path) -> dict:
         o_c0 = _chancey_condyle_centre(np.round(0.5 * (cond + c1s), 6), sources)
     elif CONDYLE_CENTRE == "chancey2007_two_radius":
         o_c0, r_condyle = _two_radius_condyles(np.round(0.5 * (cond + c1s), 6), o_c0, sources)
+    # Why C0-C1 axial rotation is too free (9.8 deg at 1 N m, ref 5.6 / -4.2): with one sphere every rotation about the
+    # C0 origin costs no contact work, so only the lax capsules and the alar ligaments resist it; no upper ligament
+    # stiffness reaches the data (benchmarks/upper_pareto.py). Measured, NOT shipped (same session): each condyle its own
+    # cap by the seed's 1 mm rule (radius 28.4 mm along the same floor normal, socket walls tangent to it): C0-C1 axial
+    # rotation 9.0 deg, O-C2 13/14, Panjabi 44/63, 3 new snap flags. A socket that restrains axial rotation needs its
+    # second curvature (Gray 1918: the sockets approach one another in front; Ozer et al. 2011, Eur Spine J 20:1510,
+    # abstract: condyle long axes 32.9 / 38.2 deg to the sagittal plane), for which no open measurement was found.
     sources["atlanto_occipital_sphere"] = dict(
         citation="seed", method="derived", confidence="low",
         substitutes="Kapandji's atlanto-occipital geometry (the condyles as parts of one ellipsoid/sphere, seed 3.2/3.5), not available as data",
