@@ -54,12 +54,10 @@ def panjabi_count(row: dict, refs: list[tuple[str, float, float]]) -> int:
 
 
 def rows(folder: Path) -> dict[int, dict]:
-    out = {}
-    for line in (folder / "rows.jsonl").read_text().splitlines():
-        r = json.loads(line)
-        if not r.get("error"):
-            out[r["sample"]] = r
-    return out
+    """The sweep's finished samples without an error (headneck_cli.sweep.store reads the journal)."""
+    from headneck_cli.sweep.store import read_rows
+
+    return {i: r for i, r in read_rows(folder).items() if not r.get("error")}
 
 
 def main(argv: list[str] | None = None) -> None:

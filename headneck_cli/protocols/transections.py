@@ -16,7 +16,6 @@ asymmetric, so their ids carry no +/- sign (the gate's mirror-symmetry invariant
 
 from __future__ import annotations
 
-import hashlib
 import math
 
 from headneck_cli.protocols.common import CaseLog, Setup, SetupRunner, join_units
@@ -47,9 +46,8 @@ def cut(spec, names: tuple[str, ...]):
         return None
     if not names:
         return spec
-    tag = hashlib.sha256(",".join(sorted(names)).encode()).hexdigest()[:8]
     return spec.model_copy(update={"ligaments": [lg for lg in spec.ligaments if lg.name not in names],
-                                   "spec_hash": f"{spec.spec_hash}~cut-{tag}"})
+                                   "spec_hash": f"{spec.spec_hash}~cut:{'+'.join(sorted(names))}"})
 
 
 def case_id(label: str, axis: str, sign: float, symmetric: bool) -> str:
