@@ -47,6 +47,7 @@ QUANTITY_DIMENSION: dict[str, str] = {
     "relative_change": "dimensionless",  # e.g. motion after / before a ligament transection, minus 1
     "rotation_change": "angle",  # an increase of rotation (a magnitude), e.g. after a transection
     "failure_load": "force",  # the load at which a set-up first fails (a magnitude)
+    "failure_moment": "moment",  # the moment at which a segment first fails (a magnitude)
 }
 SIGNED_QUANTITIES = {"rotation"}
 # x label -> unit dimension

@@ -59,6 +59,8 @@ NIGHTINGALE_SETUPS = [
           [("C0", "C1"), ("C1", "C2"), ("C0", "C2")]),
 ]
 MOMENTS = [0.1, 0.25, 0.5, 1.0, 1.5, 1.8, 2.5, 3.5, 5.0, 7.5, 10.0, 15.0, 20.0]  # N m
+# Duke failure tests (duke_failure_c3c4_c5c6): the rotation_change series run between these moments (N m)
+DUKE_INCREMENT = (5.0, 10.0)
 # Winkelstein & Myers 2000 coupling series: mode -> (loaded axis, coupled axis)
 WINKELSTEIN_COUPLING = {"axial_rotation_per_lateral_bending": ("LB", "AR"), "lateral_bending_per_axial_rotation": ("AR", "LB")}
 FORCES = [5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 300.0, 400.0, 500.0]  # N
@@ -116,26 +118,41 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
             x, y = curve(by_id[cid], s.level, "FLX")
             comparisons.append(compare_curve(x, y, s, case=cid, level=s.level))
 
+    def at(cid: str, level: str, comp: str, m: float, sid: str) -> float:
+        """The case's `comp` displacement at load m, linear between its load steps (`sid`: the series asking)."""
+        x, y = curve(by_id[cid], level, comp)
+        if abs(m) > max(abs(v) for v in x) + 1e-9:
+            raise ValueError(f"{sid}: {m} N m is beyond the {cid} case ({max(abs(v) for v in x)} N m)")
+        order = np.argsort(x)
+        return float(np.interp(m, np.asarray(x)[order], np.asarray(y)[order]))
+
     wm = corridors.get("winkelstein2000_c3c4_c5c6")
     if wm is not None:
-        def at(cid: str, level: str, comp: str, m: float, sid: str) -> float:
-            """The case's `comp` displacement at load m, linear between its load steps."""
-            x, y = curve(by_id[cid], level, comp)
-            if abs(m) > max(abs(v) for v in x) + 1e-9:
-                raise ValueError(f"{wm.dataset} {sid}: {m} N m is beyond the {cid} case ({max(abs(v) for v in x)} N m)")
-            order = np.argsort(x)
-            return float(np.interp(m, np.asarray(x)[order], np.asarray(y)[order]))
-
         for s in wm.series:  # read on the seed segment's curves at the group's mean peak moment
             m = s.scored_points()[0].x
             if s.quantity == "ratio":  # |coupled| / |main| rotation of the loaded case (the data are magnitudes)
                 main, coupled = WINKELSTEIN_COUPLING[s.mode]
                 cid = f"{s.level} +{main}"
-                value = abs(at(cid, s.level, coupled, m, s.id)) / abs(at(cid, s.level, main, m, s.id))
+                value = abs(at(cid, s.level, coupled, m, f"{wm.dataset} {s.id}")) / abs(at(cid, s.level, main, m, f"{wm.dataset} {s.id}"))
             else:  # peak rotation of the loaded axis
                 cid = f"{s.level} {'+' if m > 0 else '-'}{s.axis}"
-                value = at(cid, s.level, s.axis, m, s.id)
+                value = at(cid, s.level, s.axis, m, f"{wm.dataset} {s.id}")
             comparisons.append(compare_values([value], s, case=cid, level=s.level))
+
+    duke = corridors.get("duke_failure_c3c4_c5c6")
+    if duke is not None:  # read on the seed segment's flexion / extension curves (soft, low confidence)
+        for s in duke.series:
+            sign = -1.0 if s.mode == "extension" else 1.0
+            cid, sid = f"{s.level} {'-' if sign < 0 else '+'}FLX", f"{duke.dataset} {s.id}"
+            if s.quantity == "rotation":  # at 5 and 10 N m
+                values = [at(cid, s.level, "FLX", p.x, sid) for p in s.scored_points()]
+            elif s.quantity == "rotation_change":  # from DUKE_INCREMENT[0] to [1] N m, a magnitude
+                lo, hi = (sign * m for m in DUKE_INCREMENT)
+                values = [abs(at(cid, s.level, "FLX", hi, sid) - at(cid, s.level, "FLX", lo, sid))]
+            else:  # failure_moment: the load of the case's first element failure (none on the path: no value)
+                loads = [abs(f.load) for f in by_id[cid].failed_elements]
+                values = [min(loads) if loads else None]
+            comparisons.append(compare_values(values, s, case=cid, level=s.level))
 
     def fe_rom(seg: str, level: str, load: float) -> float | None:
         out = 0.0
