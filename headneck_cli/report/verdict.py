@@ -46,7 +46,7 @@ def _direction(c, model: float, ref: float) -> str:
     bigger = abs(model) > abs(ref)
     if c.quantity in ("rotation", "rom"):
         return "too flexible" if bigger else "too stiff"
-    if c.quantity == "moment":
+    if c.quantity in ("moment", "failure_moment"):
         return "too strong" if bigger else "too weak"
     if c.quantity == "rot_stiffness":
         return "too stiff" if bigger else "too flexible"
@@ -60,6 +60,8 @@ def _what(c, label: str) -> str:
         return f"{_nice(label or c.mode)} strength" + (f" vs {group}" if group else "")
     if c.quantity == "share":
         return f"{_nice(c.mode)} moment share of {label}"
+    if c.quantity == "failure_moment":
+        return f"{_nice(c.level)} {_nice(c.mode)} failure moment"
     mode = _nice(c.mode)
     if label in ("flexion", "extension") and c.mode == "flexion_extension":
         mode = label

@@ -726,6 +726,10 @@ likely_causes:
     text: "the apical ligament, the tectorial membrane and the four atlanto-occipital and atlanto-axial membranes have no failure values (no open failure data; ligaments.yaml), and the cruciate ligament's vertical bands, which failed in the specimens, are not modelled: the first element to fail is the alar pair at 2300 N, and at 4000 N the tectorial membrane still carries 1710 N and the apical ligament 1058 N"
   - match: {mode: ["isometric_strength:vasavada_women", "isometric_strength:jordan_women", "isometric_strength:hrs_women"]}
     text: "the model's muscles are one generic (male) set; women's strength is shown for the record, never gated"
+  - match: {dataset: [duke_failure_c3c4_c5c6], quantity: [failure_moment], mode: [extension]}
+    text: "no element fails in extension up to 20 N m: the ALL, the only extension ligament with much load, reaches 0.91 (C3-C4) / 0.94 (C5-C6) of its failure deflection, and the facets and the disc (a bushing without a failure law, seed section 4) carry the rest (headneck explain RESULTS 'C3-C4 -FLX'); the specimens failed at 20.7 N m on average, by disruption of the disc and ligaments or through the fixation"
+  - match: {dataset: [duke_failure_c3c4_c5c6], quantity: [rotation], mode: [extension]}
+    text: "the model rotates 9.2 / 8.5 deg (C3-C4 / C5-C6) to 5 N m of extension, the specimens 3.8 / 2.4 deg from their first video frame, yet from 5 to 10 N m the model is the stiffer (2.3 / 2.2 vs 3.7 / 4.0 deg): the disc extension table (Nightingale 2007 C4-C5 curve / 2, calibration) is free to about 3.5 N m and the facets then close (at -5 N m the C3-C4 facet cartilage is fully compressed). The specimens were loaded at about 80 deg/s from a first frame that may hold up to 1 N m; Winkelstein & Myers 2000 (quasi-static, hard, met) also finds the model more flexible in extension (146 / 136 % of the mean at 3 N m)"
   - match: {quantity: [share]}
     text: "muscle-group shares follow the open-data reconstruction of paths and PCSA (muscles.yaml), not the seed's unpublished set"
 

@@ -43,7 +43,7 @@ def _ends(points: list[dict]) -> list[dict]:
 def rows(comparisons: list[dict]) -> list[dict]:
     out = []
     for c in comparisons:
-        if c.get("level") not in LEVELS or c.get("role") not in ROLES or c.get("y_unit") != "rad":
+        if c.get("level") not in LEVELS or c.get("role") not in ROLES or c.get("quantity") not in ("rotation", "rom"):
             continue
         for p in _ends(c.get("points", [])):
             motion = _motion(c["mode"], c["quantity"], p["x"])
