@@ -532,6 +532,7 @@ def test_lower_datasets_section_rows():
         cmp("points", "C4-C5", "extension", "rotation", [pt(-3.0, -0.12, -0.09, sd=0.02, z=-1.5)], role="calibration"),
         cmp("ranges", "C4-C5", "lateral_bending", "rom", [pt(1.5, 0.15, 0.10, sd=0.04, z=1.25)]),
         cmp("upper", "C1-C2", "axial_rotation", "rotation", [pt(1.0, 0.3, 0.4)]),
+        cmp("increment", "C4-C5", "flexion", "rotation_change", [pt(10.0, 0.05, 0.06, sd=0.01)]),  # not a rotation
     ])
     assert [(r["dataset"], r["motion"], r["load"]) for r in got] == [
         ("curve", "extension", "1.00"), ("points", "extension", "3.00"), ("curve", "flexion", "1.00"),
