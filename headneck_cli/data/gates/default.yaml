@@ -713,7 +713,7 @@ known_miss:
 # Known causes of misses outside the hard datasets (shown in the report's deviations list)
 likely_causes:
   - match: {quantity: [rom], dataset: [literature_quoted_by_seed, seed_model_results]}
-    text: "beyond the digitised Nightingale data the disc flexion/extension tables continue on an exponential tail fitted to the calibration half-curves (an assumed form, discs.yaml); at 20 N m ligaments and facets still allow 24-28 deg of flexion+extension"
+    text: "beyond the digitised Nightingale data the disc flexion/extension tables continue on an exponential tail fitted to the calibration half-curves (an assumed form, discs.yaml); at 20 N m ligaments and facets still allow 24-28 deg of flexion+extension. Specimens loaded that far are not that stiff: the Duke female C3-C4 / C5-C6 failure tests (duke_failure_c3c4_c5c6, soft) reach 19.5 / 19.7 deg of flexion+extension already at +-10 N m (counted from their first frame), rotate 3.7-4.0 deg from 5 to 10 N m where the model rotates 2.2-2.8, and fail at 14-21 N m after 16-23 deg; the W&P values (15 / 20 deg) are representative ranges of motion, not rotations at 20 N m"
   - match: {quantity: [rom], level: [C0-C1, C1-C2]}
     text: "upper cervical ligaments: no open force-deflection curves for the alar, transverse, tectorial and atlanto-axial membranes; lower-cervical homolog curves (scaled in force to Dvorak 1988 for alar/transverse) stand in"
   - match: {dataset: [upper_cervical_transections], mode: [tectorial_membrane_cut]}
