@@ -1,4 +1,4 @@
-"""Large-load flexion / extension of the Duke female C3-C4 and C5-C6 failure tests, reduced from the NHTSA raw curves.
+"""Large-load flexion / extension of the Duke female C3-C4, C5-C6 and occiput-C2 failure tests, from the NHTSA raw curves.
 
 Not run by CI: the raw files are not in the raw-source folder. They are the NHTSA Biomechanics Database records of the
 Duke University series "BENDING RESPONSES OF THE HUMAN CERVICAL SPINE" (contract DTNH22-94-Y-07133, 1998-1999; the
@@ -9,7 +9,8 @@ holding those files:
 
     python -m derive.duke_failure --raw DIR
 
-It prints the per-test values and the summaries that `reference_data/duke_failure_c3c4_c5c6.yaml` records.
+It prints the per-test values and the summaries that `reference_data/duke_failure_c3c4_c5c6.yaml` (lower levels) and
+`reference_data/duke_failure_o_c2.yaml` (occiput-C2) record.
 
 Method (stated so it can be checked):
 1. Channel 6 (.006) is the test's computed moment-angle curve: header "OT .. NEKL YG DEG NWM 125 KODAK EM-2", i.e.
@@ -26,7 +27,9 @@ Method (stated so it can be checked):
    rotation between the two (a large-load compliance that does not depend on the start frame's posture or preload).
 6. Left out (LEFT_OUT): b04393, whose record reads "CASTING FAILURE-NO INJURY" (the potting let go, so its curve is
    not the segment's); b04428, whose moment stops rising at 9.0 N m (7.0 deg), stays at 7-9 N m to 32 deg and only
-   then climbs to 17.8 N m (record: complete disruption of all ligaments; the late rise is not the intact segment's).
+   then climbs to 17.8 N m (record: complete disruption of all ligaments; the late rise is not the intact segment's);
+   and the occiput-C2 tests whose record names a failure of the fixation and no injury of the specimen (b06385,
+   b06457, b06463, b06489, b06491): their curves are the fixation's, not the specimen's.
 Summaries: mean and sample SD (n - 1) per level, mode and threshold.
 """
 
@@ -49,10 +52,18 @@ TESTS = {
     "b06483": ("C5-C6", "extension"),
     "b04395": ("C5-C6", "flexion"), "b04912": ("C5-C6", "flexion"), "b06367": ("C5-C6", "flexion"),
     "b06381": ("C5-C6", "flexion"), "b06467": ("C5-C6", "flexion"), "b06475": ("C5-C6", "flexion"),
+    "b04391": ("C0-C2", "flexion"), "b06363": ("C0-C2", "flexion"), "b06371": ("C0-C2", "flexion"),
+    "b06385": ("C0-C2", "flexion"), "b06471": ("C0-C2", "flexion"), "b06479": ("C0-C2", "flexion"),
+    "b04426": ("C0-C2", "extension"), "b04908": ("C0-C2", "extension"), "b06353": ("C0-C2", "extension"),
+    "b06377": ("C0-C2", "extension"), "b06457": ("C0-C2", "extension"), "b06463": ("C0-C2", "extension"),
+    "b06487": ("C0-C2", "extension"), "b06489": ("C0-C2", "extension"), "b06491": ("C0-C2", "extension"),
 }
 SWAPPED = {"b04430"}
 LEFT_OUT = {"b04393": "record: CASTING FAILURE-NO INJURY",
-            "b04428": "moment plateau 7-9 N m from 7 to 32 deg, then a late rise (disrupted before its peak)"}
+            "b04428": "moment plateau 7-9 N m from 7 to 32 deg, then a late rise (disrupted before its peak)",
+            "b06385": "record: HALO-FIXATION FAILED", "b06457": "record: YIELDING OF THE FIXATION WIRES",
+            "b06463": "record: HALO FIXATION FAILED", "b06489": "record: NO INJURY",
+            "b06491": "record: FIXATION WIRES PULLED OUT"}
 THRESHOLDS = (5.0, 10.0)  # N m
 
 

@@ -1,6 +1,6 @@
-"""Duke female C3-C4 / C5-C6 failure tests (duke_failure_c3c4_c5c6): the reduction of a raw record
+"""Duke female failure tests (duke_failure_c3c4_c5c6, duke_failure_o_c2): the reduction of a raw record
 (derive/duke_failure.py) on synthetic records of known values, and the segments protocol's read-out on the seed
-segment curves (rotation at 5 and 10 N m, the rotation between them, the first element failure)."""
+segment paths (the rotation from 5 to 10 N m, the first element failure)."""
 
 import math
 
@@ -9,7 +9,7 @@ import pytest
 
 from derive import duke_failure as D
 from headneck_cli.protocols.common import curve
-from headneck_cli.protocols.segments import DUKE_INCREMENT
+from headneck_cli.protocols.segments import DUKE_DATASETS, DUKE_INCREMENT, FAILURE_RAMP, MOMENTS
 
 DATASET = "duke_failure_c3c4_c5c6"
 
@@ -58,36 +58,40 @@ def segments():
     return _segments()
 
 
-def test_every_series_is_read_on_its_own_segment_curve(segments):
+def test_every_series_is_read_on_its_own_segment_path(segments):
     by_id = {c.id: c for c in segments.cases}
-    got = [c for c in segments.comparisons if c.dataset == DATASET]
+    got = [c for c in segments.comparisons if c.dataset in DUKE_DATASETS]
     assert sorted((c.level, c.mode, c.quantity) for c in got) == sorted(
-        (lv, m, q) for lv in ("C3-C4", "C5-C6") for m in ("flexion", "extension")
-        for q in ("rotation", "rotation_change", "failure_moment"))
+        (lv, m, q) for lv in ("C0-C2", "C3-C4", "C5-C6") for m in ("flexion", "extension")
+        for q in ("rotation_change", "failure_moment"))
     assert all(c.gate == "soft" and c.role == "validation" for c in got)
     for c in got:
         sign = -1.0 if c.mode == "extension" else 1.0
-        assert c.case == f"{c.level} {'-' if sign < 0 else '+'}FLX"
+        seg = "C0-C1-C2" if c.level == "C0-C2" else c.level
+        assert c.case == f"{seg} {'-' if sign < 0 else '+'}FLX"
         case = by_id[c.case]
-        x, y = curve(case, c.level, "FLX")
-        order = np.argsort(x)
-
-        def at(m):
-            return float(np.interp(m, np.array(x)[order], np.array(y)[order]))
-
-        if c.quantity == "rotation":
-            assert [p.x for p in c.points] == [sign * 5.0, sign * 10.0]
-            for p in c.points:
-                assert p.model == pytest.approx(at(p.x), rel=1e-12)
-                assert sign * p.model > math.radians(3.0) and sign * p.ref_mean > 0  # the loaded side
-        elif c.quantity == "rotation_change":
-            (p,) = c.points
+        (p,) = c.points
+        if c.quantity == "rotation_change":
+            x, y = curve(case, c.level, "FLX")
+            step = {round(v, 9): w for v, w in zip(x, y)}  # 5 and 10 N m are load steps: no interpolation
             lo, hi = (sign * m for m in DUKE_INCREMENT)
-            assert p.model == pytest.approx(abs(at(hi) - at(lo)), rel=1e-12) and p.model > 0
+            assert p.model == pytest.approx(abs(step[hi] - step[lo]), rel=1e-12) and p.model > math.radians(1.0)
         else:
-            (p,) = c.points
             loads = [abs(f.load) for f in case.failed_elements]
             assert p.model == (min(loads) if loads else None)
+
+
+def test_flexion_extension_paths_go_on_towards_failure(segments):
+    """Past the seed's 20 N m the flexion-extension paths continue to 80 N m or their collapse; other motions stop at
+    20 N m (or their collapse). Every shipped segment has an element failure on both flexion-extension paths."""
+    for c in segments.cases:
+        if c.id.split()[0] not in ("C3-C4", "C5-C6", "C0-C1-C2") or c.id.split()[1][1:] not in ("FLX", "LB", "AR"):
+            continue
+        loads = [abs(st.load) for st in c.steps]
+        path = MOMENTS + FAILURE_RAMP if c.id.endswith("FLX") else MOMENTS
+        assert loads == path[:len(loads)] and (loads[-1] == path[-1] or c.collapse)
+        if c.id.endswith("FLX"):
+            assert c.failed_elements and loads[-1] > MOMENTS[-1]
 
 
 def test_first_failure_follows_the_ligament_failure_deflection(segments, spec_copy):

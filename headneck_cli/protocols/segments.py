@@ -59,7 +59,12 @@ NIGHTINGALE_SETUPS = [
           [("C0", "C1"), ("C1", "C2"), ("C0", "C2")]),
 ]
 MOMENTS = [0.1, 0.25, 0.5, 1.0, 1.5, 1.8, 2.5, 3.5, 5.0, 7.5, 10.0, 15.0, 20.0]  # N m
-# Duke failure tests (duke_failure_c3c4_c5c6): the rotation_change series run between these moments (N m)
+# Flexion-extension paths go on past the seed's 20 N m towards failure: the Duke specimens (duke_failure_*) failed at
+# 12-34 N m (lower levels) and 19-79 N m (occiput-C2). A path stops at its collapse (Case.collapse).
+FAILURE_RAMP = [25.0, 30.0, 40.0, 50.0, 60.0, 80.0]  # N m
+# Duke failure tests (lower levels; occiput-C2 on the seed's C0-C1-C2 segment): the rotation_change series run
+# between these moments (N m)
+DUKE_DATASETS = ("duke_failure_c3c4_c5c6", "duke_failure_o_c2")
 DUKE_INCREMENT = (5.0, 10.0)
 # Winkelstein & Myers 2000 coupling series: mode -> (loaded axis, coupled axis)
 WINKELSTEIN_COUPLING = {"axial_rotation_per_lateral_bending": ("LB", "AR"), "lateral_bending_per_axial_rotation": ("AR", "LB")}
@@ -95,7 +100,7 @@ def run_unit(spec, unit: str, progress=lambda msg: None):
             log.run(runner, f"{setup.name} {tag}", "FLX", [sign * v for v in NIGHTINGALE_MOMENTS])
         return log.cases, log.solver
     for axis in AXES:
-        loads = MOMENTS if axis in ("LB", "FLX", "AR") else FORCES
+        loads = MOMENTS + FAILURE_RAMP if axis == "FLX" else MOMENTS if axis in ("LB", "AR") else FORCES
         for sign, tag in ((1.0, "+"), (-1.0, "-")):
             log.run(runner, f"{setup.name} {tag}{axis}", axis, [sign * v for v in loads])
     return log.cases, log.solver
@@ -139,19 +144,21 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
                 value = at(cid, s.level, s.axis, m, f"{wm.dataset} {s.id}")
             comparisons.append(compare_values([value], s, case=cid, level=s.level))
 
-    duke = corridors.get("duke_failure_c3c4_c5c6")
-    if duke is not None:  # read on the seed segment's flexion / extension curves (soft, low confidence)
-        for s in duke.series:
+    for duke in (corridors.get(name) for name in DUKE_DATASETS):  # soft, low confidence
+        if duke is None:
+            continue
+        for s in duke.series:  # read on the seed segment's flexion / extension curves
             sign = -1.0 if s.mode == "extension" else 1.0
-            cid, sid = f"{s.level} {'-' if sign < 0 else '+'}FLX", f"{duke.dataset} {s.id}"
-            if s.quantity == "rotation":  # at 5 and 10 N m
-                values = [at(cid, s.level, "FLX", p.x, sid) for p in s.scored_points()]
-            elif s.quantity == "rotation_change":  # from DUKE_INCREMENT[0] to [1] N m, a magnitude
+            seg = "C0-C1-C2" if s.level == "C0-C2" else s.level
+            cid, sid = f"{seg} {'-' if sign < 0 else '+'}FLX", f"{duke.dataset} {s.id}"
+            if s.quantity == "rotation_change":  # from DUKE_INCREMENT[0] to [1] N m, a magnitude
                 lo, hi = (sign * m for m in DUKE_INCREMENT)
                 values = [abs(at(cid, s.level, "FLX", hi, sid) - at(cid, s.level, "FLX", lo, sid))]
-            else:  # failure_moment: the load of the case's first element failure (none on the path: no value)
+            elif s.quantity == "failure_moment":  # the load of the path's first element failure (none: no value)
                 loads = [abs(f.load) for f in by_id[cid].failed_elements]
                 values = [min(loads) if loads else None]
+            else:
+                raise ValueError(f"{sid}: no reading for quantity {s.quantity!r}")
             comparisons.append(compare_values(values, s, case=cid, level=s.level))
 
     def fe_rom(seg: str, level: str, load: float) -> float | None:

@@ -342,7 +342,8 @@ def load_curve_figures(res: ProtocolResult) -> list[dict]:
 
 
 def _rom_segments(ax, res: ProtocolResult, cases: list[Case], axis: str, f: float) -> bool:
-    """Seed Figs 17-20: the ROM of a level (W&P quoted, the seed's model) as a bar of that length at the top load."""
+    """Seed Figs 17-20: the ROM of a level (W&P quoted, the seed's model) as a bar of that length at the load it is
+    compared at (the point's x, e.g. 20 N m; the flexion-extension paths go on beyond it towards failure)."""
     if axis != "FLX":
         return False
     drawn = False
@@ -352,7 +353,7 @@ def _rom_segments(ax, res: ProtocolResult, cases: list[Case], axis: str, f: floa
         ends = [s for case in cases for s in case.steps if c.level in s.displacements]
         if not ends:
             continue
-        top = max(abs(s.load) for s in ends)
+        top = abs(c.points[0].x) if c.x_label == "moment" else max(abs(s.load) for s in ends)
         hi = [s.displacements[c.level][axis] for s in ends if abs(abs(s.load) - top) < 1e-9]
         if len(hi) < 2:
             continue
@@ -547,8 +548,8 @@ def _point_panel(ax, cmps: list[Comparison]):
                     ms=6, mew=1.5, zorder=4)
         _draw_ref(ax, i + 0.15, p, yf)
         xu, xf = display_unit(c.x_unit)
-        at = p.label or (f"{p.x * xf:g} {xu}" if xu not in ("1", "") else f"{p.x:g}")
-        labels.append(textwrap.fill(f"{c.level} {c.mode.replace('_', ' ')}", 26) + f"\n@ {at}")  # long modes wrap
+        at = p.label or (f"{p.x * xf:g} {xu}" if xu not in ("1", "") else "" if c.x_label == "index" else f"{p.x:g}")
+        labels.append(textwrap.fill(f"{c.level} {c.mode.replace('_', ' ')}", 26) + (f"\n@ {at}" if at else ""))  # long modes wrap
     ax.axhline(0, color="#999", lw=0.5)
     ax.set_xlim(-0.6, len(cmps) - 0.4)
     rot = len(cmps) > 4
