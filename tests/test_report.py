@@ -541,3 +541,28 @@ def test_lower_datasets_section_rows():
     assert ext["role"] == "calibration" and ext["z"] == "+1.50" and ext["model"] == f"{math.degrees(0.12):.2f}"
     assert next(r for r in got if r["dataset"] == "ranges")["z"] == "+1.25"
     assert next(r for r in got if r["motion"] == "flexion")["ratio"] == "75"
+
+
+def test_rom_bar_sits_at_the_load_it_is_compared_at():
+    """Seed Fig. 17: a flexion-extension ROM quoted at 20 N m is drawn at 20 N m, centred on the model's mid-range
+    there, even when the load paths go on beyond it (towards failure)."""
+    from types import SimpleNamespace as NS
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from headneck_cli.report.figures import _rom_segments
+
+    def step(load, rot):
+        return NS(load=load, displacements={"C3-C4": {"FLX": rot}})
+
+    cases = [NS(steps=[step(s * m, s * r) for m, r in ((10.0, 0.15), (20.0, 0.2), (80.0, 0.3))]) for s in (1.0, -1.0)]
+    rom = NS(quantity="rom", mode="flexion_extension", level="C3-C4", role="validation", x_label="moment",
+             points=[NS(x=20.0, ref_mean=0.26)])
+    fig, ax = plt.subplots()
+    assert _rom_segments(ax, NS(comparisons=[rom]), cases, "FLX", 1.0)
+    (line,) = ax.get_lines()
+    assert list(line.get_ydata()) == [20.0, 20.0] and list(line.get_xdata()) == pytest.approx([-0.13, 0.13])
+    plt.close(fig)
