@@ -134,14 +134,14 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
     wm = corridors.get("winkelstein2000_c3c4_c5c6")
     if wm is not None:
         for s in wm.series:  # read on the seed segment's curves at the group's mean peak moment
-            m = s.scored_points()[0].x
+            m, sid = s.scored_points()[0].x, f"{wm.dataset} {s.id}"
             if s.quantity == "ratio":  # |coupled| / |main| rotation of the loaded case (the data are magnitudes)
                 main, coupled = WINKELSTEIN_COUPLING[s.mode]
                 cid = f"{s.level} +{main}"
-                value = abs(at(cid, s.level, coupled, m, f"{wm.dataset} {s.id}")) / abs(at(cid, s.level, main, m, f"{wm.dataset} {s.id}"))
+                value = abs(at(cid, s.level, coupled, m, sid)) / abs(at(cid, s.level, main, m, sid))
             else:  # peak rotation of the loaded axis
                 cid = f"{s.level} {'+' if m > 0 else '-'}{s.axis}"
-                value = at(cid, s.level, s.axis, m, f"{wm.dataset} {s.id}")
+                value = at(cid, s.level, s.axis, m, sid)
             comparisons.append(compare_values([value], s, case=cid, level=s.level))
 
     for duke in (corridors.get(name) for name in DUKE_DATASETS):  # soft, low confidence
