@@ -271,7 +271,7 @@ duraisamy2025:
   note: "Source of the Winkelstein & Myers 2000 appendix values (data/Winkelstein2000/clean-data/a01..a10, extracted with tabula from the paper's PDF pages 17-21). The column meanings (F1-F3, M1-M3, X1-X3, A1-A3) and units are not in the files; reference_data/winkelstein2000_c3c4_c5c6.yaml states how they were read."
 
 nhtsa_duke_bending:
-  reference: "NHTSA Biomechanics Database, Duke University test series 'Bending responses of the human cervical spine' (contract DTNH22-94-Y-07133), female motion-segment and occiput-C2 failure tests b04391-b06491 (1998-1999): per-test moment-angle records (channel 6) and test headers (.EV5)."
+  reference: "NHTSA Biomechanics Database, Duke University test series 'Bending responses of the human cervical spine' (contract DTNH22-94-Y-07133), female motion-segment and occiput-C2 flexibility and failure tests b04391-b06492 (1998-1999): per-test moment-angle records (channel 1 of the flexibility tests, channel 6 of the failure tests) and test headers (.EV5)."
   url: "https://nrd-static.nhtsa.dot.gov/compress/ev/biodb/"
   licence: "US Government test data (public); read in the copy of github.com/pranavduraisamy/cervical-segmental-stiffness-ircobi @ 1108d28474aea025b2b3211e73938be23337a926, data/Nightingale2002/raw/extracted/; reduced here (derive/duke_failure.py), no code taken"
   note: "The repository labels this series 'Nightingale2002' (Nightingale et al. 2002, J Biomech 35:725, comparative strengths of the upper and lower cervical spine in flexion and extension); that paper, its stated loading rate and its own reduction were not read, so the values are this project's reduction of the raw records, not the paper's."

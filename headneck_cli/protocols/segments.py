@@ -144,6 +144,13 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
                 value = at(cid, s.level, s.axis, m, sid)
             comparisons.append(compare_values([value], s, case=cid, level=s.level))
 
+    flex = corridors.get("duke_flexibility_female")
+    if flex is not None:  # female specimens (soft): rotation at each moment on the seed segment's +-FLX path
+        for s in flex.series:
+            cid = f"{'C0-C1-C2' if s.level == 'C0-C2' else s.level} {'-' if s.mode == 'extension' else '+'}FLX"
+            values = [at(cid, s.level, "FLX", p.x, f"{flex.dataset} {s.id}") for p in s.scored_points()]
+            comparisons.append(compare_values(values, s, case=cid, level=s.level))
+
     for duke in (corridors.get(name) for name in DUKE_DATASETS):  # soft, low confidence
         if duke is None:
             continue
