@@ -727,7 +727,7 @@ likely_causes:
   - match: {mode: ["isometric_strength:vasavada_women", "isometric_strength:jordan_women", "isometric_strength:hrs_women"]}
     text: "the model's muscles are one generic (male) set; women's strength is shown for the record, never gated"
   - match: {dataset: [duke_flexibility_female], mode: [flexion], level: [C3-C4, C5-C6]}
-    text: "female specimens: Duraisamy et al. 2025 (abstract) find female lower-cervical segments about 4.5 deg more flexible than male ones in flexion at 3 N m and alike in extension; the model is one generic male neck (seed Table 1). Against male segments at about 3 N m (winkelstein2000, hard) its flexion is within 2 SD (C3-C4 5.7 vs 5.8 +- 2.6 deg, C5-C6 4.2 vs 5.7 +- 1.4), and against these female specimens its extension is within 0.5 SD"
+    text: "female specimens: Duraisamy et al. 2025 (abstract) find female lower-cervical segments about 4.5 deg more flexible than male ones in flexion at 3 N m and alike in extension; the model is one generic neck whose discs are calibrated on male segments (nightingale2007). Against male segments at about 3 N m (winkelstein2000, hard) its flexion is within 2 SD (C3-C4 5.7 vs 5.8 +- 2.6 deg, C5-C6 4.2 vs 5.7 +- 1.4), and against these female specimens its extension is within 0.5 SD"
   - match: {quantity: [share]}
     text: "muscle-group shares follow the open-data reconstruction of paths and PCSA (muscles.yaml), not the seed's unpublished set"
 

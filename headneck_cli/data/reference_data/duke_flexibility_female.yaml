@@ -19,7 +19,7 @@ how_obtained: "derive/duke_flexibility.py: channel 1 = angle (deg) against momen
 confidence: medium
 role: validation
 gate: soft
-gate_rationale: "Soft (reported, never gated): the specimens are all female and the model is one generic (male, seed Table 1) neck, as for women's strength (strength_table6). Duraisamy et al. 2025 (abstract) find female segments about 4.5 deg more flexible than male ones in flexion at 3 Nm and similar in extension, so the extension rows are the closer like-for-like check. Primary raw records, quasi-static, a simple reduction: medium confidence."
+gate_rationale: "Soft (reported, never gated): the specimens are all female and the model is one generic neck whose discs are calibrated on male segments (nightingale2007), as for women's strength (strength_table6). Duraisamy et al. 2025 (abstract) find female segments about 4.5 deg more flexible than male ones in flexion at 3 Nm and similar in extension, so the extension rows are the closer like-for-like check. Primary raw records, quasi-static, a simple reduction: medium confidence."
 substitutes: "None: another population (female) of the same laboratory's tests as nightingale2007 (male)"
 note: "Left out: b06386 and b06492 (occiput-C2), whose angle column is zero on every row. b04427 (occiput-C2) has no flexion rows. Each specimen's flexion and extension come from one record; the same specimens' failure tests are duke_failure_c3c4_c5c6 and duke_failure_o_c2."
 sources:
