@@ -144,10 +144,14 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
                 value = at(cid, s.level, s.axis, m, sid)
             comparisons.append(compare_values([value], s, case=cid, level=s.level))
 
+    def fe_case(level: str, mode: str) -> str:
+        """The seed segment's flexion (+) or extension (-) path of a level (occiput-C2: the C0-C1-C2 set-up)."""
+        return f"{'C0-C1-C2' if level == 'C0-C2' else level} {'-' if mode == 'extension' else '+'}FLX"
+
     flex = corridors.get("duke_flexibility_female")
     if flex is not None:  # female specimens (soft): rotation at each moment on the seed segment's +-FLX path
         for s in flex.series:
-            cid = f"{'C0-C1-C2' if s.level == 'C0-C2' else s.level} {'-' if s.mode == 'extension' else '+'}FLX"
+            cid = fe_case(s.level, s.mode)
             values = [at(cid, s.level, "FLX", p.x, f"{flex.dataset} {s.id}") for p in s.scored_points()]
             comparisons.append(compare_values(values, s, case=cid, level=s.level))
 
@@ -156,8 +160,7 @@ def run(spec, corridors, progress=lambda msg: None, parts: dict | None = None):
             continue
         for s in duke.series:  # read on the seed segment's flexion / extension curves
             sign = -1.0 if s.mode == "extension" else 1.0
-            seg = "C0-C1-C2" if s.level == "C0-C2" else s.level
-            cid, sid = f"{seg} {'-' if sign < 0 else '+'}FLX", f"{duke.dataset} {s.id}"
+            cid, sid = fe_case(s.level, s.mode), f"{duke.dataset} {s.id}"
             if s.quantity == "rotation_change":  # from DUKE_INCREMENT[0] to [1] N m, a magnitude
                 lo, hi = (sign * m for m in DUKE_INCREMENT)
                 values = [abs(at(cid, s.level, "FLX", hi, sid) - at(cid, s.level, "FLX", lo, sid))]
